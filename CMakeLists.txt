@@ -48,6 +48,7 @@ set(TMDOPT_CONFIG_DIR_DEFINITION TMDOPT_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/
 add_subdirectory(base)
 add_subdirectory(provenance)
 add_subdirectory(optim)
+add_subdirectory(journal)
 add_subdirectory(problems)
 add_subdirectory(vbtmd)
 add_subdirectory(experiment)

@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "app/commands.hpp"
+#include "journal/journaled_folder.hpp"
 #include "optim/output_dir.hpp"
+#include "optim/signal_cleanup.hpp"
 #include "optim/parse_values.hpp"
 #include "optim/types.hpp"
 #include "study/study_runner.hpp"
@@ -22,6 +24,7 @@ struct StudyArgs {
   std::string threads;
   bool no_plots = false;
   bool overwrite = false;
+  bool resume = false;
 };
 
 void run_study_command(const StudyArgs& a) {
@@ -44,9 +47,12 @@ void run_study_command(const StudyArgs& a) {
   std::cerr << "tmdopt study: config '" << config_name << "', output " << o.out_dir << ", " << o.threads
             << " thread(s)\n";
   // One run, one configuration per folder (optim/output_dir.hpp); threads do not change the results.
-  optim::OutputDir out_dir = optim::OutputDir::claim(o.out_dir, "study", config.to_json(), a.overwrite);
+  journal::JournaledFolder folder =
+      journal::open_journaled_folder(o.out_dir, "study", config.to_json(), a.resume, a.overwrite, std::cerr);
+  o.journal = folder.journal.get();
+  optim::enable_graceful_stop(optim::kGraceS);  // SIGINT/SIGTERM: finish the evaluations in flight, then stop
   study::run_study(config, o, std::cerr);
-  out_dir.finish();
+  folder.dir.finish();
 }
 }  // namespace
 
@@ -64,6 +70,9 @@ void add_study_command(CLI::App& app) {
   cmd->add_flag("--no-plots", args->no_plots, "skip scripts/plot_study.py");
   cmd->add_flag("--overwrite", args->overwrite,
                 "write into a folder that holds the results of a different study configuration");
+  cmd->add_flag("--resume", args->resume,
+                "continue an interrupted study in the output folder from its journal (finished runs restored, "
+                "the interrupted one replayed)");
   cmd->callback([args] { run_study_command(*args); });
 }
 

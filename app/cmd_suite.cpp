@@ -12,8 +12,10 @@
 
 #include "app/commands.hpp"
 #include "experiment/campaign_runner.hpp"
+#include "journal/journaled_folder.hpp"
 #include "optim/child_process.hpp"
 #include "optim/output_dir.hpp"
+#include "optim/signal_cleanup.hpp"
 #include "optim/parse_values.hpp"
 #include "problems/builtin_problems.hpp"
 #include "vbtmd/config_reader.hpp"
@@ -57,7 +59,8 @@ std::uint64_t failed_evaluations(const std::vector<optim::RunSummary>& runs) {
   return n;
 }
 
-void run_suite(const std::string& campaign_file, const std::string& threads_text, bool overwrite) {
+void run_suite(const std::string& campaign_file, const std::string& threads_text, bool overwrite, bool resume,
+               bool plots) {
   const optim::Campaign campaign = optim::Campaign::from_json(vbtmd::load_config(campaign_file, "campaigns"));
   unsigned threads = 0;
   if (!threads_text.empty()) {
@@ -75,10 +78,14 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
             << " evaluations"
             << (campaign.has_target ? ", target " + campaign.target.describe() : std::string())
             << ", COCO's 51 targets, " << (threads > 0 ? threads : campaign.threads) << " threads\n";
-  optim::OutputDir out_dir = optim::OutputDir::claim(campaign.out, "suite", campaign.to_json(), overwrite);
+  journal::JournaledFolder folder =
+      journal::open_journaled_folder(campaign.out, "suite", campaign.to_json(), resume, overwrite, std::cerr);
+  optim::OutputDir& out_dir = folder.dir;
   if (out_dir.previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
+  optim::enable_graceful_stop(optim::kGraceS);  // SIGINT/SIGTERM: finish the evaluations in flight, then stop
   const experiment::CampaignReport report = experiment::run_campaign(
-      campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr, threads);
+      campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr, threads,
+      folder.journal.get());
   std::ifstream md(report.comparison_path);
   std::cout << md.rdbuf() << "\n";
   std::cout << "wrote " << report.runs.size() << " runs: " << report.summary_path << ", "
@@ -88,6 +95,7 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
   if (!report.exported.empty()) std::cout << ", " << report.exported.size() << " exported files";
   std::cout << "\n";
   out_dir.finish({{"runs", report.runs.size()}, {"failed_evaluations", failed_evaluations(report.runs)}});
+  if (!plots) return;
   if (!report.ecdf_json_path.empty())
     plot("plot_ecdf.py", report.ecdf_json_path,
          (fs::path(report.ecdf_json_path).parent_path() / "ecdf.png").string());
@@ -106,7 +114,15 @@ void add_suite_command(CLI::App& app) {
   auto overwrite = std::make_shared<bool>(false);
   cmd->add_flag("--overwrite", *overwrite,
                 "replace the results of a different campaign in the output folder (its runs/ files go)");
-  cmd->callback([file, threads, overwrite] { run_suite(*file, *threads, *overwrite); });
+  auto resume = std::make_shared<bool>(false);
+  cmd->add_flag("--resume", *resume,
+                "continue an interrupted run in the output folder from its journal (finished runs restored, "
+                "the interrupted ones replayed)");
+  auto no_plots = std::make_shared<bool>(false);
+  cmd->add_flag("--no-plots", *no_plots, "skip the PNG plots (scripts/plot_ecdf.py, scripts/plot_coco.py)");
+  cmd->callback([file, threads, overwrite, resume, no_plots] {
+    run_suite(*file, *threads, *overwrite, *resume, !*no_plots);
+  });
 }
 
 }  // namespace tmdopt::app

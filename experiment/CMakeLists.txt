@@ -5,4 +5,4 @@
 file(GLOB TMDOPT_experiment_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tmdopt_experiment STATIC ${TMDOPT_experiment_SOURCES})
 target_include_directories(tmdopt_experiment PUBLIC ${TMDOPT_SOURCE_ROOT})
-target_link_libraries(tmdopt_experiment PUBLIC tmdopt_optim)
+target_link_libraries(tmdopt_experiment PUBLIC tmdopt_optim tmdopt_journal)

@@ -13,6 +13,7 @@
 
 #include "experiment/coco_export.hpp"
 #include "experiment/ioh_export.hpp"
+#include "journal/result_codec.hpp"
 #include "optim/json_io.hpp"
 #include "optim/parallel_for.hpp"
 #include "optim/progress.hpp"
@@ -63,7 +64,7 @@ std::string optimizer_folder(const std::string& spec) {
 
 CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<optim::Problem>& problems,
                             const optim::Registry<optim::Optimizer>& optimizers, std::ostream& log,
-                            unsigned threads_override) {
+                            unsigned threads_override, journal::Journal* journal) {
   // Everything that can be wrong is found before the first run.
   std::vector<PreparedProblem> prepared;
   for (auto& meta : campaign.expand()) {
@@ -138,10 +139,23 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
       req.start = uniform_start(p.instance->bounds(), job.seed);
     else if (campaign.random_start)  // "start": "random" for listed problems (optim/campaign.hpp)
       req.start = optim::random_start_point(p.instance->bounds(), job.seed);
-    std::unique_ptr<optim::Problem> own;
-    if (!p.instance->thread_safe() && threads > 1) own = problems.create(p.meta.spec);
-    const auto optimizer = optimizers.create(ospec);
-    optim::RunOutcome outcome = optim::execute(req, own ? *own : *p.instance, *optimizer);
+    // The journal (journal/journal.hpp): a finished run is restored from its recorded result, an
+    // unfinished one is replayed from its recorded evaluations and goes on.
+    const std::string key = std::to_string(k) + "|" + req.problem + "|" + ospec + "|seed " + std::to_string(job.seed);
+    std::optional<std::string> recorded = journal ? journal->finished(key) : std::nullopt;
+    if (recorded && campaign.run_files && !fs::exists(out / job.file)) recorded.reset();  // its file is gone
+    std::unique_ptr<journal::RunLog> run_log;
+    optim::RunOutcome outcome;
+    if (recorded) {
+      outcome.result = journal::decode_result(*recorded);
+    } else {
+      if (journal) run_log = journal->begin_run(key);
+      req.log = run_log.get();
+      std::unique_ptr<optim::Problem> own;
+      if (!p.instance->thread_safe() && threads > 1) own = problems.create(p.meta.spec);
+      const auto optimizer = optimizers.create(ospec);
+      outcome = optim::execute(req, own ? *own : *p.instance, *optimizer);
+    }
     const optim::Result& r = outcome.result;
 
     optim::RunSummary& s = report.runs[k];
@@ -172,7 +186,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     h.budget = req.max_evaluations;
     record_trace(h, r.trace);
 
-    if (campaign.run_files) {
+    if (campaign.run_files && !recorded) {
       outcome.record["campaign"] = campaign.name;
       outcome.record["suite"] = p.meta.suite;
       outcome.record["instance"] = p.meta.instance_label;
@@ -181,6 +195,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
           s.evaluations_to_target ? nlohmann::json(*s.evaluations_to_target) : nlohmann::json(nullptr);
       optim::write_json_atomic((out / s.file).string(), outcome.record);
     }
+    if (run_log) journal->finish_run(*run_log, journal::encode_result(r), /*keep_evaluations=*/false);
     if (run_lines) {
       std::lock_guard<std::mutex> lock(log_mutex);
       ++finished;

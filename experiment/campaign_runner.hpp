@@ -18,6 +18,7 @@
 
 #include "experiment/run_history.hpp"
 #include "experiment/statistics.hpp"
+#include "journal/journal.hpp"
 #include "optim/campaign.hpp"
 #include "optim/registry.hpp"
 
@@ -39,9 +40,11 @@ std::string optimizer_folder(const std::string& spec);
 
 /// Checks every spec first (creating each problem and optimiser once, so unknown names and options fail
 /// before anything runs) and that `out` is writable; then runs and writes everything listed above.
-/// `threads_override` > 0 replaces the campaign's "threads". Progress goes to `log`.
+/// `threads_override` > 0 replaces the campaign's "threads". Progress goes to `log`. With a `journal`
+/// (journal/journal.hpp), every run's evaluations and its finish are journaled; a run the journal holds as
+/// finished (and whose run file, when kept, is there) is restored from it, an unfinished one is replayed.
 CampaignReport run_campaign(const optim::Campaign& campaign, const optim::Registry<optim::Problem>& problems,
                             const optim::Registry<optim::Optimizer>& optimizers, std::ostream& log,
-                            unsigned threads_override = 0);
+                            unsigned threads_override = 0, journal::Journal* journal = nullptr);
 
 }  // namespace tmdopt::experiment

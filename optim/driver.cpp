@@ -51,9 +51,13 @@ Result minimize(const Problem& problem, Optimizer& optimizer, const RunOptions& 
   StopInfo stop;
   try {
     stop = optimizer.run(harness, info);
+  } catch (const StopRequested&) {
+    throw;  // a graceful stop abandons the run: it has no result
   } catch (const BudgetExhausted&) {
     // The harness has recorded the reason; an optimiser that swallowed the exception is caught below.
   }
+  // An optimiser that swallowed the stop (it catches what its library threw) still has no result.
+  if (harness.stopped_by_signal() != 0) throw StopRequested(harness.stopped_by_signal());
   result.wall_time_s = harness.elapsed_s();
 
   if (const auto budget = harness.budget_stop()) {

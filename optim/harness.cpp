@@ -36,8 +36,12 @@
 #include <cassert>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
+#include <cstring>
 #include <map>
 #include <thread>
+
+#include "optim/signal_cleanup.hpp"
 
 namespace tmdopt::optim {
 
@@ -68,7 +72,13 @@ struct Harness::Outcome {
   double elapsed_s = 0.0;  ///< when the value was known
   std::uint64_t hash = 0;  ///< hash_point(x), set by lookup_cache (cache on)
   std::string error;       ///< exception text, or "returned nan"
+  bool replayed = false;          ///< answered by the journal (HarnessOptions::log), not computed
+  double replayed_elapsed_s = 0;  ///< the recorded trace time of a replayed evaluation
+  double cost_s = 0.0;            ///< seconds the problem took (measured only with a journal)
 };
+
+StopRequested::StopRequested(int signal)
+    : BudgetExhausted(Termination::kFailed, "stopped by " + signal_name(signal)), signal_(signal) {}
 
 /// A small persistent pool: `workers` threads plus the calling thread drain an index range of a task.
 /// One task at a time (the harness is not re-entrant); tasks must not throw.
@@ -186,6 +196,8 @@ void Harness::check_point(const Point& x, std::size_t index) const {
 }
 
 void Harness::compute(const Point& x, Outcome& out) const {
+  const bool timed = options_.log != nullptr;
+  const auto t0 = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   try {
     out.f = problem_.evaluate(x);
     if (!std::isfinite(out.f)) {
@@ -200,6 +212,29 @@ void Harness::compute(const Point& x, Outcome& out) const {
     out.f = kInf;
     out.status = EvalStatus::kThrew;
     out.error = "unknown exception";
+  }
+  if (timed) out.cost_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool Harness::replay(const Point& x, Outcome& out) {
+  if (!options_.log) return false;
+  std::optional<LoggedEvaluation> r = options_.log->replay(x);
+  if (!r) return false;
+  out.f = r->f;
+  out.status = r->status;
+  out.error = std::move(r->error);
+  out.cost_s = r->cost_s;
+  out.replayed = true;
+  out.replayed_elapsed_s = r->elapsed_s;
+  out.started = true;
+  return true;
+}
+
+void Harness::check_stop() {
+  if (const int sig = stop_signal(); sig != 0) {
+    if (options_.log) options_.log->commit();
+    stopped_by_signal_ = sig;
+    throw StopRequested(sig);
   }
 }
 
@@ -219,6 +254,17 @@ bool Harness::lookup_cache(const Point& x, Outcome& out) const {
 }
 
 double Harness::record(const Point& x, Outcome& out) {
+  if (out.replayed) {
+    // The recorded time stands, and the clock goes on from it (a resumed run's times continue).
+    out.elapsed_s = out.replayed_elapsed_s;
+    start_ = std::chrono::steady_clock::now() -
+             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                 std::chrono::duration<double>(out.elapsed_s));
+    last_clock_s_ = out.elapsed_s;
+    since_clock_read_ = 0;
+  } else if (options_.log && !out.cached) {  // durable (at the batch's commit) before it is counted
+    options_.log->record({x, out.f, out.status, out.error, out.elapsed_s, out.cost_s, {}});
+  }
   const std::uint64_t index = evaluations_++;
   if (!out.cached) ++unique_evaluations_;
   double f = out.f;
@@ -270,11 +316,13 @@ std::optional<Termination> Harness::limit_before_next(double now_s) {
 
 void Harness::stop_run() {
   assert(budget_stop_);
+  if (options_.log) options_.log->commit();
   if (options_.on_progress) options_.on_progress(*this);
   throw BudgetExhausted(*budget_stop_, budget_message_);
 }
 
 std::vector<double> Harness::evaluate(const std::vector<Point>& xs) {
+  check_stop();
   if (budget_stop_) throw BudgetExhausted(*budget_stop_, budget_message_);
   for (std::size_t i = 0; i < xs.size(); ++i) check_point(xs[i], i);
   std::vector<double> fs;
@@ -283,6 +331,7 @@ std::vector<double> Harness::evaluate(const std::vector<Point>& xs) {
     evaluate_parallel(xs, fs);
   else
     evaluate_sequential(xs, fs);
+  if (options_.log) options_.log->commit();
   if (options_.on_progress) options_.on_progress(*this);
   return fs;
 }
@@ -298,6 +347,7 @@ double Harness::trace_clock_s() {
 }
 
 double Harness::evaluate(const Point& x) {
+  check_stop();
   if (budget_stop_) throw BudgetExhausted(*budget_stop_, budget_message_);
   check_point(x, 0);
   // With a wall-time limit the clock is read before the evaluation (the check) and after it (the trace's
@@ -305,12 +355,13 @@ double Harness::evaluate(const Point& x) {
   const bool wall_limit = std::isfinite(options_.budget.max_wall_time_s);
   if (limit_before_next(wall_limit ? elapsed_s() : 0.0)) stop_run();
   Outcome out;
-  if (!(options_.cache && lookup_cache(x, out))) compute(x, out);
+  if (!(options_.cache && lookup_cache(x, out)) && !replay(x, out)) compute(x, out);
   if (wall_limit)
     out.elapsed_s = elapsed_s();
   else if (trace_)
     out.elapsed_s = trace_clock_s();
   const double f = record(x, out);
+  if (options_.log) options_.log->commit();
   if (budget_stop_) stop_run();
   if (options_.on_progress) options_.on_progress(*this);
   return f;
@@ -322,9 +373,10 @@ void Harness::evaluate_sequential(const std::vector<Point>& xs, std::vector<doub
   const bool wall_limit = std::isfinite(options_.budget.max_wall_time_s);
   double now_s = wall_limit ? elapsed_s() : 0.0;
   for (const Point& x : xs) {
+    check_stop();
     if (limit_before_next(now_s)) stop_run();
     Outcome out;
-    if (!(options_.cache && lookup_cache(x, out))) compute(x, out);
+    if (!(options_.cache && lookup_cache(x, out)) && !replay(x, out)) compute(x, out);
     if (wall_limit)
       now_s = elapsed_s();
     else if (trace_)
@@ -362,12 +414,14 @@ void Harness::evaluate_parallel(const std::vector<Point>& xs, std::vector<double
         continue;
       }
     }
+    if (replay(xs[i], out[i])) continue;  // in batch order, on this thread (evaluation_log.hpp)
     todo.push_back(i);
   }
   const double max_wall_s = b.max_wall_time_s;
   pool_->run(todo.size(), [&](std::size_t k) {
     Outcome& o = out[todo[k]];
     if (elapsed_s() >= max_wall_s) return;  // the wall-time limit is checked before each evaluation
+    if (stop_signal() != 0) return;         // so is a graceful stop
     o.started = true;
     compute(xs[todo[k]], o);
     o.elapsed_s = elapsed_s();
@@ -384,13 +438,17 @@ void Harness::evaluate_parallel(const std::vector<Point>& xs, std::vector<double
         o.started = true;
         o.elapsed_s = first.elapsed_s;
       } else {  // failures are not cached: computed again, as with threads = 1
+        check_stop();
         if (limit_before_next(elapsed_s())) stop_run();
-        o.started = true;
-        compute(xs[i], o);
-        o.elapsed_s = elapsed_s();
+        if (!replay(xs[i], o)) {
+          o.started = true;
+          compute(xs[i], o);
+          o.elapsed_s = elapsed_s();
+        }
       }
     }
     if (!o.started) {
+      check_stop();
       limit_before_next(std::max(elapsed_s(), max_wall_s));
       stop_run();
     }

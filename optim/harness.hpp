@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "optim/chunked_rows.hpp"
+#include "optim/evaluation_log.hpp"
 #include "optim/point_cache.hpp"
 #include "optim/problem.hpp"
 #include "optim/result.hpp"
@@ -40,6 +41,9 @@ struct HarnessOptions {
   unsigned threads = 1;  ///< threads for batch evaluation (used only when problem.thread_safe())
   /// Called after each batch with the harness, for progress display. May be empty.
   std::function<void(const class Harness&)> on_progress;
+  /// A journal of this run (optim/evaluation_log.hpp): recorded points are answered from it, computed
+  /// ones recorded in it. Not owned; may be null.
+  EvaluationLog* log = nullptr;
 };
 
 /// Thrown by evaluate() when a budget limit is hit; the driver catches it and ends the run.
@@ -51,6 +55,18 @@ class BudgetExhausted : public std::runtime_error {
 
  private:
   Termination reason_;
+};
+
+/// Thrown by evaluate() once a graceful stop was asked for (SIGINT/SIGTERM under enable_graceful_stop(),
+/// optim/signal_cleanup.hpp): the run is abandoned, not finished. A BudgetExhausted, so that every
+/// optimiser adapter lets it through as it does a budget stop; the driver rethrows it.
+class StopRequested : public BudgetExhausted {
+ public:
+  explicit StopRequested(int signal);
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
 };
 
 class Harness {
@@ -85,11 +101,15 @@ class Harness {
   /// Set once a budget limit has been hit.
   std::optional<Termination> budget_stop() const { return budget_stop_; }
   const std::string& budget_message() const { return budget_message_; }
+  /// The signal of the graceful stop that ended the run (StopRequested was thrown), or 0.
+  int stopped_by_signal() const { return stopped_by_signal_; }
 
  private:
   struct Outcome;  // one evaluation's value, status and time before it is recorded (harness.cpp)
   void check_point(const Point& x, std::size_t index) const;
   void compute(const Point& x, Outcome& out) const;
+  bool replay(const Point& x, Outcome& out);
+  void check_stop();
   bool lookup_cache(const Point& x, Outcome& out) const;
   double record(const Point& x, Outcome& out);
   std::optional<Termination> limit_before_next(double now_s);
@@ -101,7 +121,7 @@ class Harness {
   const Problem& problem_;
   std::size_t dimension_;  ///< problem_.dimension(), read once
   HarnessOptions options_;
-  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point start_;  ///< moved back by a replay to the recorded times
   std::uint64_t evaluations_ = 0;
   std::uint64_t unique_evaluations_ = 0;
   std::uint64_t failed_evaluations_ = 0;
@@ -120,6 +140,7 @@ class Harness {
   std::uint32_t clock_group_ = 1;
   std::optional<Termination> budget_stop_;
   std::string budget_message_;
+  int stopped_by_signal_ = 0;
   struct Pool;
   std::unique_ptr<Pool> pool_;
 };

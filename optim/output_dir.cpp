@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "base/json_text.hpp"
+#include "optim/json_diff.hpp"
 #include "optim/json_io.hpp"
 
 namespace tmdopt::optim {
@@ -79,6 +80,7 @@ OutputDir OutputDir::claim(const std::string& dir, const std::string& command, c
   const std::string hash = config_hash(config);
   const fs::path manifest_path = fs::path(dir) / kManifestName;
   Previous previous = Previous::kNone;
+  std::string previous_state;
   std::error_code ec;
   if (fs::exists(manifest_path, ec)) {
     nlohmann::json old;
@@ -98,6 +100,8 @@ OutputDir OutputDir::claim(const std::string& dir, const std::string& command, c
     const std::string old_command = old.is_object() && old.contains("command") && old["command"].is_string()
                                         ? old["command"].get<std::string>()
                                         : "";
+    if (old.is_object() && old.contains("state") && old["state"].is_string())
+      previous_state = old["state"].get<std::string>();
     if (old_hash == hash && old_command == command) {
       previous = Previous::kSameConfig;
     } else if (!overwrite) {
@@ -106,6 +110,9 @@ OutputDir OutputDir::claim(const std::string& dir, const std::string& command, c
           "output folder '" + shown + "' holds the results of another " +
           (old_command.empty() ? std::string("run") : "'" + base::echo_text(old_command) + "' run") +
           " (configuration " + base::echo_text(old_hash) + ", this one " + hash +
+          (old.is_object() && old.contains("config") && old_command == command
+               ? ": " + describe_json_differences(old["config"], config)
+               : std::string()) +
           "); choose another folder, or pass --overwrite to replace it");
     } else {
       previous = Previous::kReplaced;
@@ -122,6 +129,7 @@ OutputDir OutputDir::claim(const std::string& dir, const std::string& command, c
                              {"state", "running"}, {"started_utc", utc_now()}, {"pid", ::getpid()}};
   OutputDir out(dir, fd, std::move(manifest), previous);
   out.hash_ = hash;
+  out.previous_state_ = previous_state;
   write_json_atomic(out.manifest_path(), out.manifest_);
   return out;
 }
@@ -134,6 +142,7 @@ OutputDir::OutputDir(OutputDir&& other) noexcept
       lock_fd_(other.lock_fd_),
       manifest_(std::move(other.manifest_)),
       previous_(other.previous_),
+      previous_state_(std::move(other.previous_state_)),
       hash_(std::move(other.hash_)) {
   other.lock_fd_ = -1;
 }

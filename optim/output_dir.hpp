@@ -38,6 +38,9 @@ class OutputDir {
   void finish(const nlohmann::json& summary = nlohmann::json::object());
   const std::string& dir() const { return dir_; }
   Previous previous() const { return previous_; }
+  /// The state the folder's manifest had before this claim: "running" (a run that never finished: it was
+  /// killed or stopped — the lock rules out one still going), "complete", or "" (no manifest).
+  const std::string& previous_state() const { return previous_state_; }
   const std::string& hash() const { return hash_; }
 
  private:
@@ -48,6 +51,7 @@ class OutputDir {
   int lock_fd_ = -1;
   nlohmann::json manifest_;
   Previous previous_ = Previous::kNone;
+  std::string previous_state_;
   std::string hash_;
 };
 

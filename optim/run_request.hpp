@@ -30,6 +30,7 @@ struct RunRequest {
   bool trace_in_record = true;  ///< with record_trace: also write the trace into the JSON record
   bool build_record = true;     ///< build the JSON record at all (a campaign without run files skips it)
   std::optional<Point> start;   ///< start point override (else the problem's own)
+  EvaluationLog* log = nullptr;  ///< the run's journal (HarnessOptions::log); not owned, may be null
 
   /// Throws InvalidOption naming the field, its value and the bound broken.
   void validate() const;

@@ -25,7 +25,11 @@ std::array<std::atomic<pid_t>, kSlots> g_children{};
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-extern "C" void cleanup_and_die(int sig) {
+std::atomic<bool> g_graceful{false};
+std::atomic<int> g_stop_signal{0};
+std::atomic<unsigned> g_grace_s{0};
+
+void cleanup_and_die(int sig) {
   for (auto& s : g_temp_slots)
     if (s.state.load(std::memory_order_acquire) == 2) ::unlink(s.path);
   for (auto& c : g_children) {
@@ -37,6 +41,22 @@ extern "C" void cleanup_and_die(int sig) {
   std::raise(sig);
 }
 
+void say(const char* text) {
+  (void)!::write(STDERR_FILENO, text, std::strlen(text));  // strlen is async-signal-safe (POSIX.1-2016)
+}
+
+extern "C" void on_signal(int sig) {
+  const int pending = g_stop_signal.load();
+  if (sig == SIGALRM) {  // the grace period is over
+    say("tmdopt: grace period over: abandoning the evaluations in flight\n");
+    cleanup_and_die(pending != 0 ? pending : SIGTERM);
+  }
+  if (!g_graceful.load() || pending != 0) cleanup_and_die(pending != 0 ? pending : sig);
+  g_stop_signal.store(sig);
+  say("tmdopt: stop requested: finishing the evaluations in flight (a second signal stops at once)\n");
+  ::alarm(g_grace_s.load());
+}
+
 }  // namespace
 
 void install_signal_cleanup() {
@@ -44,14 +64,44 @@ void install_signal_cleanup() {
   if (installed.exchange(true)) return;
   for (int sig : kSignals) {
     struct sigaction sa {};
-    sa.sa_handler = cleanup_and_die;
+    sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
     for (int other : kSignals) sigaddset(&sa.sa_mask, other);  // one cleanup at a time
-    sa.sa_flags = 0;
+    sigaddset(&sa.sa_mask, SIGALRM);
+    sa.sa_flags = SA_RESTART;  // a graceful stop returns: system calls in progress go on
     struct sigaction old {};
     ::sigaction(sig, nullptr, &old);
     if (old.sa_handler == SIG_IGN) continue;  // e.g. nohup: keep ignoring what the user asked to ignore
     ::sigaction(sig, &sa, nullptr);
+  }
+}
+
+void enable_graceful_stop(unsigned grace_s) {
+  g_grace_s.store(grace_s < 1 ? 1 : grace_s);
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  for (int other : kSignals) sigaddset(&sa.sa_mask, other);
+  sigaddset(&sa.sa_mask, SIGALRM);
+  sa.sa_flags = SA_RESTART;
+  ::sigaction(SIGALRM, &sa, nullptr);
+  g_graceful.store(true);
+}
+
+int stop_signal() {
+  return g_stop_signal.load(std::memory_order_relaxed);
+}
+
+std::string signal_name(int signal) {
+  switch (signal) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "signal " + std::to_string(signal);
   }
 }
 

@@ -5,7 +5,14 @@
 // the signal take its default course (the process dies of it, so the shell sees 130 for Ctrl-C).
 //
 // The registry is a fixed table of slots written with atomics only, so the handler touches nothing but
-// async-signal-safe calls (unlink(2), kill(2), signal(2), raise(3)).
+// async-signal-safe calls (unlink(2), kill(2), signal(2), raise(3), write(2), alarm(2)).
+//
+// Graceful stop (`tmdopt suite`, `tmdopt study`, which keep a journal): after enable_graceful_stop(), the
+// first signal only records itself (stop_signal()), says so on stderr and arms alarm(grace_s); the harness
+// reads stop_signal() before every evaluation and ends the run (StopRequested, optim/harness.hpp), so the
+// evaluations in flight finish, the journal is committed and the command exits with 128 + signal and the
+// line that resumes it. A second signal, or the grace period running out (SIGALRM), takes the immediate
+// path above.
 
 #include <sys/types.h>
 #include <cstddef>
@@ -15,6 +22,19 @@ namespace tmdopt::optim {
 
 /// Installs the handler for SIGINT, SIGTERM and SIGHUP (once; later calls do nothing). main() calls it.
 void install_signal_cleanup();
+
+/// Seconds a graceful stop waits for the evaluations in flight before abandoning them (suite, study).
+inline constexpr unsigned kGraceS = 30;
+
+/// Turns the first SIGINT/SIGTERM/SIGHUP into a stop request (see above); `grace_s` >= 1 seconds later, or
+/// at a second signal, the process is cleaned up and dies of the first signal.
+void enable_graceful_stop(unsigned grace_s);
+
+/// The signal of a pending graceful stop, or 0.
+int stop_signal();
+
+/// "SIGINT", "SIGTERM", "SIGHUP", or "signal N".
+std::string signal_name(int signal);
 
 /// A temp file that the signal handler removes while this object lives. Paths longer than the slot
 /// (4095 bytes) or more than 64 at once are simply not registered (the normal paths still remove them).

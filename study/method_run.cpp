@@ -1,6 +1,8 @@
 #include "study/method_run.hpp"
 
+#include "journal/result_codec.hpp"
 #include "optim/registry.hpp"
+#include "study/response_log.hpp"
 
 namespace tmdopt::study {
 
@@ -46,7 +48,21 @@ MethodRun run_method(const optim::Problem& search, const ResponseRecorder& recor
   run.spec = optimizer->spec();
   run.figure = request.figure;
   run.seed = request.seed;
-  run.result = optim::minimize(search, *optimizer, options);
+  journal::Journal* const journal = request.journal;
+  const std::string key =
+      search.name() + "|" + request.label + "|" + run.spec + "|seed " + std::to_string(request.seed);
+  if (const std::optional<std::string> recorded = journal ? journal->finished(key) : std::nullopt) {
+    run.result = journal::decode_result(*recorded);  // finished in an earlier process: not recomputed
+    restore_responses(journal->evaluations(key), recorder, to_design);
+  } else if (journal) {
+    const std::unique_ptr<journal::RunLog> log = journal->begin_run(key);
+    ResponseLog responses(*log, recorder, to_design);
+    options.harness.log = &responses;
+    run.result = optim::minimize(search, *optimizer, options);
+    journal->finish_run(*log, journal::encode_result(run.result), /*keep_evaluations=*/true);
+  } else {
+    run.result = optim::minimize(search, *optimizer, options);
+  }
   progress.end_run(slot, run.result.evaluations, run.result.failed_evaluations);
   if (run.result.best_x.empty())
     throw std::runtime_error("study: " + request.label + " found no finite design (" + run.result.message +

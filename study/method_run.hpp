@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "journal/journal.hpp"
 #include "optim/driver.hpp"
 #include "optim/progress.hpp"
 #include "optim/result.hpp"
@@ -47,10 +48,14 @@ struct MethodRequest {
   std::uint64_t budget = 0;           ///< hard evaluation budget (0 = none: the optimiser must stop itself)
   std::optional<optim::Point> start;  ///< start point in the search problem's variables
   unsigned threads = 1;
+  /// The study's journal (journal/journal.hpp), or null: a finished run is restored from it, an unfinished
+  /// one replayed; the run's key is its search problem, label, spec and seed.
+  journal::Journal* journal = nullptr;
 };
 
 /// Runs `request` on `search` (the recorder itself or a view of it); `to_design` maps a point of
-/// `search` to the vbtmd problem's variables (identity when search is the recorder).
+/// `search` to the vbtmd problem's variables (identity when search is the recorder). With a journal, the
+/// run's evaluations carry their responses (study/response_log.hpp).
 MethodRun run_method(const optim::Problem& search, const ResponseRecorder& recorder,
                      const std::function<optim::Point(const optim::Point&)>& to_design,
                      const MethodRequest& request, optim::Progress& progress);

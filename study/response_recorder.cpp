@@ -23,6 +23,11 @@ std::optional<problems::PeakResponse> ResponseRecorder::recorded(const optim::Po
   return it->second;
 }
 
+void ResponseRecorder::remember(const optim::Point& x, const problems::PeakResponse& r) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  memory_[x] = r;
+}
+
 problems::PeakResponse ResponseRecorder::response(const optim::Point& x) const {
   if (auto r = recorded(x)) return *r;
   const problems::PeakResponse r = problem_->responses(x).front().at(problem_->reported_point());

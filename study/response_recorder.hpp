@@ -30,6 +30,8 @@ class ResponseRecorder : public optim::Problem {
   std::optional<problems::PeakResponse> recorded(const optim::Point& x) const;
   /// The same: recorded, or simulated now (and recorded).
   problems::PeakResponse response(const optim::Point& x) const;
+  /// Records `r` as the responses at x (a journal's record of an earlier process, study/response_log.hpp).
+  void remember(const optim::Point& x, const problems::PeakResponse& r) const;
   const problems::VbtmdProblem& problem() const { return *problem_; }
   std::shared_ptr<const problems::VbtmdProblem> problem_ptr() const { return problem_; }
 

@@ -14,6 +14,7 @@
 #include "optim/parallel_for.hpp"
 #include "optim/progress.hpp"
 #include "optim/registry.hpp"
+#include "optim/signal_cleanup.hpp"
 #include "problems/den_hartog_view.hpp"
 #include "problems/vbtmd_simulated_case.hpp"
 #include "provenance/provenance.hpp"
@@ -131,6 +132,7 @@ MethodRequest request(const Context& ctx, const std::string& label, const std::s
   r.start = std::move(start);
   r.threads = ctx.options.threads;
   r.figure = figure;
+  r.journal = ctx.options.journal;
   return r;
 }
 
@@ -153,6 +155,7 @@ void section_speed_sweep(Context& ctx) {
   ctx.progress.begin("speed sweep: " + std::to_string(points.size()) + " simulations without TMD");
   // Each point is its own prepared case (speed and road change the traffic schedule and the profile).
   optim::parallel_for(points.size(), ctx.options.threads, [&](std::size_t i) {
+    if (const int sig = optim::stop_signal(); sig != 0) throw optim::StopRequested(sig);  // graceful stop
     CaseOverrides o;
     o.road_class = points[i].road_class;
     o.speed_kmh = points[i].speed_kmh;

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "journal/journal.hpp"
 #include "study/study_config.hpp"
 
 namespace tmdopt::study {
@@ -18,6 +19,9 @@ struct StudyOptions {
   unsigned threads = 1;                   ///< threads of the harness's parallel batches
   bool plot = true;                       ///< run scripts/plot_study.py at the end
   std::string plot_script;                ///< path of plot_study.py (empty = <source>/scripts/plot_study.py)
+  /// The journal of the study's optimiser runs (journal/journal.hpp), or null. The sections without an
+  /// optimiser (speed sweep, spectrum, time histories) are computed again on resume.
+  journal::Journal* journal = nullptr;
 };
 
 /// Runs every section; progress on `log`. Throws on bad configuration or unwritable output.

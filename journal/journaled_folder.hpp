@@ -1,0 +1,34 @@
+#pragma once
+// An output folder with its journal, as `tmdopt suite` and `tmdopt study` open it (after --resume and
+// --overwrite): the folder is claimed first (optim/output_dir.hpp: the lock refuses a second process, the
+// manifest another configuration), then
+//   --resume     continues the folder's journal (refused, naming what differs, when another configuration
+//                or code wrote it; a new journal when there is none);
+//   --overwrite  starts a new journal;
+//   neither      starts a new journal when the folder's last run completed, and refuses a folder whose
+//                last run was interrupted (it names --resume and --overwrite): work is never thrown away
+//                silently.
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "journal/journal.hpp"
+#include "optim/output_dir.hpp"
+
+namespace tmdopt::journal {
+
+struct JournaledFolder {
+  optim::OutputDir dir;
+  std::unique_ptr<Journal> journal;
+};
+
+/// `manifest_config` is what the manifest records (the command's configuration); the journal's identity
+/// is the same without "threads". Says on `log` what a resume found. Throws OutputError / JournalError.
+JournaledFolder open_journaled_folder(const std::string& dir, const std::string& command,
+                                      const nlohmann::json& manifest_config, bool resume, bool overwrite,
+                                      std::ostream& log);
+
+}  // namespace tmdopt::journal
