@@ -28,6 +28,7 @@ struct StudyArgs {
 };
 
 void run_study_command(const StudyArgs& a) {
+  journal::check_resume_flags(a.resume, a.overwrite);
   if (a.quick && !a.config.empty())
     throw optim::InvalidOption("--quick and --config '" + a.config + "' exclude each other");
   const std::string config_name = a.quick ? "quick" : (a.config.empty() ? "paper" : a.config);

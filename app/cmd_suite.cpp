@@ -61,6 +61,7 @@ std::uint64_t failed_evaluations(const std::vector<optim::RunSummary>& runs) {
 
 void run_suite(const std::string& campaign_file, const std::string& threads_text, bool overwrite, bool resume,
                bool plots) {
+  journal::check_resume_flags(resume, overwrite);
   const optim::Campaign campaign = optim::Campaign::from_json(vbtmd::load_config(campaign_file, "campaigns"));
   unsigned threads = 0;
   if (!threads_text.empty()) {

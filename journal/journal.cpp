@@ -106,8 +106,17 @@ Journal::Journal(const std::string& dir, JournalIdentity identity, Mode mode)
   const bool exists = fs::exists(file_, ec);
   if (mode == Mode::kFresh || !exists)
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(file_ + suffix, ec);
-  resumed_ = mode == Mode::kResume && exists;
   db_ = std::make_unique<Database>(file_);
+  // A process killed while it created the journal leaves a file without the schema (one transaction):
+  // that journal holds nothing yet.
+  const auto schema = db_->prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
+  const bool has_schema = schema->step() && schema->int64(0) > 0;
+  resumed_ = mode == Mode::kResume && exists && has_schema;
+  if (mode == Mode::kResume && exists && !has_schema) {
+    db_.reset();
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(file_ + suffix, ec);
+    db_ = std::make_unique<Database>(file_);
+  }
   if (resumed_)
     check_identity(identity);
   else

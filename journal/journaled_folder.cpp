@@ -9,12 +9,16 @@
 
 namespace tmdopt::journal {
 
-JournaledFolder open_journaled_folder(const std::string& dir, const std::string& command,
-                                      const nlohmann::json& manifest_config, bool resume, bool overwrite,
-                                      std::ostream& log) {
+void check_resume_flags(bool resume, bool overwrite) {
   if (resume && overwrite)
     throw optim::InvalidOption("--resume and --overwrite exclude each other (continue the folder's run, or "
                                "replace it)");
+}
+
+JournaledFolder open_journaled_folder(const std::string& dir, const std::string& command,
+                                      const nlohmann::json& manifest_config, bool resume, bool overwrite,
+                                      std::ostream& log) {
+  check_resume_flags(resume, overwrite);
   optim::OutputDir out = optim::OutputDir::claim(dir, command, manifest_config, overwrite);
   const bool has_journal = std::filesystem::exists(std::filesystem::path(dir) / Journal::kFileName);
   if (!resume && !overwrite && has_journal && out.previous() == optim::OutputDir::Previous::kSameConfig &&

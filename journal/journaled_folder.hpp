@@ -25,6 +25,9 @@ struct JournaledFolder {
   std::unique_ptr<Journal> journal;
 };
 
+/// Throws InvalidOption when both are given (called first, before anything is printed or claimed).
+void check_resume_flags(bool resume, bool overwrite);
+
 /// `manifest_config` is what the manifest records (the command's configuration); the journal's identity
 /// is the same without "threads". Says on `log` what a resume found. Throws OutputError / JournalError.
 JournaledFolder open_journaled_folder(const std::string& dir, const std::string& command,
