@@ -9,8 +9,8 @@
 #include "app/commands.hpp"
 #include "journal/journaled_folder.hpp"
 #include "optim/output_dir.hpp"
-#include "optim/signal_cleanup.hpp"
 #include "optim/parse_values.hpp"
+#include "optim/signal_cleanup.hpp"
 #include "optim/types.hpp"
 #include "study/study_runner.hpp"
 
@@ -71,9 +71,10 @@ void add_study_command(CLI::App& app) {
   cmd->add_flag("--no-plots", args->no_plots, "skip scripts/plot_study.py");
   cmd->add_flag("--overwrite", args->overwrite,
                 "write into a folder that holds the results of a different study configuration");
-  cmd->add_flag("--resume", args->resume,
-                "continue an interrupted study in the output folder from its journal (finished runs restored, "
-                "the interrupted one replayed)");
+  cmd->add_flag(
+      "--resume", args->resume,
+      "continue an interrupted study in the output folder from its journal (finished runs restored, "
+      "the interrupted one replayed)");
   cmd->callback([args] { run_study_command(*args); });
 }
 

@@ -15,8 +15,8 @@
 #include "journal/journaled_folder.hpp"
 #include "optim/child_process.hpp"
 #include "optim/output_dir.hpp"
-#include "optim/signal_cleanup.hpp"
 #include "optim/parse_values.hpp"
+#include "optim/signal_cleanup.hpp"
 #include "problems/builtin_problems.hpp"
 #include "vbtmd/config_reader.hpp"
 
@@ -84,9 +84,9 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
   optim::OutputDir& out_dir = folder.dir;
   if (out_dir.previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
   optim::enable_graceful_stop(optim::kGraceS);  // SIGINT/SIGTERM: finish the evaluations in flight, then stop
-  const experiment::CampaignReport report = experiment::run_campaign(
-      campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr, threads,
-      folder.journal.get());
+  const experiment::CampaignReport report =
+      experiment::run_campaign(campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr,
+                               threads, folder.journal.get());
   std::ifstream md(report.comparison_path);
   std::cout << md.rdbuf() << "\n";
   std::cout << "wrote " << report.runs.size() << " runs: " << report.summary_path << ", "

@@ -21,7 +21,9 @@ std::string resume_command(int argc, char** argv) {
     if (a == "--overwrite") continue;
     has_resume = has_resume || a == "--resume";
     bool plain = !a.empty();
-    for (char c : a) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || std::string("-_./=:,+@%").find(c) != std::string::npos);
+    for (char c : a)
+      plain = plain && (std::isalnum(static_cast<unsigned char>(c)) ||
+                        std::string("-_./=:,+@%").find(c) != std::string::npos);
     std::string q = "'";
     for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     line += (i == 0 ? "" : " ") + (plain ? a : q + "'");

@@ -141,7 +141,8 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
       req.start = optim::random_start_point(p.instance->bounds(), job.seed);
     // The journal (journal/journal.hpp): a finished run is restored from its recorded result, an
     // unfinished one is replayed from its recorded evaluations and goes on.
-    const std::string key = std::to_string(k) + "|" + req.problem + "|" + ospec + "|seed " + std::to_string(job.seed);
+    const std::string key =
+        std::to_string(k) + "|" + req.problem + "|" + ospec + "|seed " + std::to_string(job.seed);
     std::optional<std::string> recorded = journal ? journal->finished(key) : std::nullopt;
     if (recorded && campaign.run_files && !fs::exists(out / job.file)) recorded.reset();  // its file is gone
     std::unique_ptr<journal::RunLog> run_log;

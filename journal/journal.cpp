@@ -9,6 +9,7 @@
 
 #include "journal/byte_stream.hpp"
 #include "optim/json_diff.hpp"
+#include "optim/output_dir.hpp"
 #include "provenance/provenance.hpp"
 
 namespace tmdopt::journal {
@@ -34,15 +35,6 @@ std::string executable_hash() {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  ::gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 std::string point_key(const optim::Point& x) {
@@ -109,7 +101,8 @@ Journal::Journal(const std::string& dir, JournalIdentity identity, Mode mode)
   db_ = std::make_unique<Database>(file_);
   // A process killed while it created the journal leaves a file without the schema (one transaction):
   // that journal holds nothing yet.
-  const auto schema = db_->prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
+  const auto schema =
+      db_->prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
   const bool has_schema = schema->step() && schema->int64(0) > 0;
   resumed_ = mode == Mode::kResume && exists && has_schema;
   if (mode == Mode::kResume && exists && !has_schema) {
@@ -148,11 +141,11 @@ void Journal::create_schema(const JournalIdentity& id) {
       " payload BLOB NOT NULL);");
   const auto put = db_->prepare("INSERT INTO meta(key, value) VALUES (?, ?)");
   for (const auto& [k, v] : std::map<std::string, std::string>{{"format", kFormat},
-                                                                {"command", id.command},
-                                                                {"config", id.config.dump()},
-                                                                {"config_hash", id.config_hash},
-                                                                {"code", id.code.dump()},
-                                                                {"created_utc", utc_now()}}) {
+                                                               {"command", id.command},
+                                                               {"config", id.config.dump()},
+                                                               {"config_hash", id.config_hash},
+                                                               {"code", id.code.dump()},
+                                                               {"created_utc", optim::utc_now()}}) {
     put->bind(1, k).bind(2, v);
     put->step();
     put->reset();
@@ -183,8 +176,9 @@ void Journal::check_identity(const JournalIdentity& id) {
       old = nlohmann::json::parse(meta["config"]);
     } catch (const nlohmann::json::exception&) {
     }
-    throw JournalError(where + " was written by another configuration (" + meta["config_hash"] + ", this one " +
-                       id.config_hash + "): " + optim::describe_json_differences(old, id.config) + again);
+    throw JournalError(where + " was written by another configuration (" + meta["config_hash"] +
+                       ", this one " + id.config_hash +
+                       "): " + optim::describe_json_differences(old, id.config) + again);
   }
   nlohmann::json code;
   try {
@@ -192,8 +186,8 @@ void Journal::check_identity(const JournalIdentity& id) {
   } catch (const nlohmann::json::exception&) {
   }
   if (code != id.code)
-    throw JournalError(where + " was written by other code: " + optim::describe_json_differences(code, id.code) +
-                       again);
+    throw JournalError(
+        where + " was written by other code: " + optim::describe_json_differences(code, id.code) + again);
 }
 
 std::optional<std::string> Journal::finished(const std::string& run) {
@@ -265,8 +259,8 @@ void Journal::append(const std::string& run, std::uint64_t first_seq,
 void Journal::finish_run(RunLog& log, const std::string& payload, bool keep_evaluations) {
   log.commit();
   if (log.replayed() != log.recorded())
-    throw JournalError("journal '" + file_ + "': run '" + log.run() + "': " +
-                       std::to_string(log.recorded() - log.replayed()) + " of its " +
+    throw JournalError("journal '" + file_ + "': run '" + log.run() +
+                       "': " + std::to_string(log.recorded() - log.replayed()) + " of its " +
                        std::to_string(log.recorded()) +
                        " recorded evaluations were never asked for when it was replayed (the optimiser "
                        "asked other points: the journal does not describe this code's run); start again "
@@ -276,7 +270,7 @@ void Journal::finish_run(RunLog& log, const std::string& payload, bool keep_eval
   try {
     insert_run_->bind(1, log.run())
         .bind(2, static_cast<std::int64_t>(log.next_seq_))
-        .bind(3, utc_now())
+        .bind(3, optim::utc_now())
         .bind_blob(4, payload.data(), payload.size());
     insert_run_->step();
     insert_run_->reset();

@@ -42,8 +42,8 @@ namespace tmdopt::journal {
 
 /// What a journal must match to be resumed.
 struct JournalIdentity {
-  std::string command;  ///< "suite", "study"
-  nlohmann::json config;  ///< the resolved configuration, without a top-level "threads"
+  std::string command;      ///< "suite", "study"
+  nlohmann::json config;    ///< the resolved configuration, without a top-level "threads"
   std::string config_hash;  ///< provenance::config_hash(config)
   nlohmann::json code;      ///< {"version", "git_commit", "git_dirty"[, "executable_fnv1a64"]}
 };
@@ -115,7 +115,8 @@ class Journal {
 
  private:
   friend class RunLog;
-  void append(const std::string& run, std::uint64_t first_seq, const std::vector<optim::LoggedEvaluation>& es);
+  void append(const std::string& run, std::uint64_t first_seq,
+              const std::vector<optim::LoggedEvaluation>& es);
   std::vector<optim::LoggedEvaluation> evaluations_locked(const std::string& run);
   void create_schema(const JournalIdentity& id);
   void check_identity(const JournalIdentity& id);

@@ -11,8 +11,9 @@ namespace tmdopt::journal {
 
 void check_resume_flags(bool resume, bool overwrite) {
   if (resume && overwrite)
-    throw optim::InvalidOption("--resume and --overwrite exclude each other (continue the folder's run, or "
-                               "replace it)");
+    throw optim::InvalidOption(
+        "--resume and --overwrite exclude each other (continue the folder's run, or "
+        "replace it)");
 }
 
 JournaledFolder open_journaled_folder(const std::string& dir, const std::string& command,

@@ -67,11 +67,11 @@ struct PointPtrLess {
 struct Harness::Outcome {
   double f = 0.0;  ///< value as returned (before failure mapping)
   EvalStatus status = EvalStatus::kOk;
-  bool cached = false;     ///< served from the cache
-  bool started = false;    ///< parallel path: the evaluation was started before the wall-time limit
-  double elapsed_s = 0.0;  ///< when the value was known
-  std::uint64_t hash = 0;  ///< hash_point(x), set by lookup_cache (cache on)
-  std::string error;       ///< exception text, or "returned nan"
+  bool cached = false;            ///< served from the cache
+  bool started = false;           ///< parallel path: the evaluation was started before the wall-time limit
+  double elapsed_s = 0.0;         ///< when the value was known
+  std::uint64_t hash = 0;         ///< hash_point(x), set by lookup_cache (cache on)
+  std::string error;              ///< exception text, or "returned nan"
   bool replayed = false;          ///< answered by the journal (HarnessOptions::log), not computed
   double replayed_elapsed_s = 0;  ///< the recorded trace time of a replayed evaluation
   double cost_s = 0.0;            ///< seconds the problem took (measured only with a journal)
@@ -257,9 +257,9 @@ double Harness::record(const Point& x, Outcome& out) {
   if (out.replayed) {
     // The recorded time stands, and the clock goes on from it (a resumed run's times continue).
     out.elapsed_s = out.replayed_elapsed_s;
-    start_ = std::chrono::steady_clock::now() -
-             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                 std::chrono::duration<double>(out.elapsed_s));
+    start_ =
+        std::chrono::steady_clock::now() - std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>(out.elapsed_s));
     last_clock_s_ = out.elapsed_s;
     since_clock_read_ = 0;
   } else if (options_.log && !out.cached) {  // durable (at the batch's commit) before it is counted

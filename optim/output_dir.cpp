@@ -25,6 +25,14 @@ namespace {
 constexpr const char* kLockName = ".tmdopt.lock";
 constexpr const char* kManifestName = "manifest.json";
 
+std::string read_small_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -33,14 +41,6 @@ std::string utc_now() {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
 }
-
-std::string read_small_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
 
 std::string config_hash(const nlohmann::json& config) {
   // FNV-1a, 64 bit (Fowler, Noll, Vo): h = (h XOR byte) * 1099511628211, from 14695981039346656037.

@@ -17,6 +17,9 @@
 
 namespace tmdopt::optim {
 
+/// Now in ISO 8601 UTC, "2026-12-17T21:14:20Z" (the manifest's and the journal's time stamps).
+std::string utc_now();
+
 /// 64-bit FNV-1a of the canonical (sorted-key, compact) dump of `config`, as 16 hex digits.
 std::string config_hash(const nlohmann::json& config);
 

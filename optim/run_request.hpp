@@ -24,12 +24,12 @@ struct RunRequest {
   double max_wall_time_s = std::numeric_limits<double>::infinity();  ///< hard wall-time budget; > 0
   std::optional<double> target_f;                                    ///< stop once f <= target_f
   std::uint64_t seed = 0;                                            ///< handed to the optimiser
-  unsigned threads = 1;         ///< batch evaluation threads (thread-safe problems only); >= 1
-  bool cache = false;           ///< serve repeated points from the harness cache
-  bool record_trace = true;     ///< keep the trace in the result and the record
-  bool trace_in_record = true;  ///< with record_trace: also write the trace into the JSON record
-  bool build_record = true;     ///< build the JSON record at all (a campaign without run files skips it)
-  std::optional<Point> start;   ///< start point override (else the problem's own)
+  unsigned threads = 1;          ///< batch evaluation threads (thread-safe problems only); >= 1
+  bool cache = false;            ///< serve repeated points from the harness cache
+  bool record_trace = true;      ///< keep the trace in the result and the record
+  bool trace_in_record = true;   ///< with record_trace: also write the trace into the JSON record
+  bool build_record = true;      ///< build the JSON record at all (a campaign without run files skips it)
+  std::optional<Point> start;    ///< start point override (else the problem's own)
   EvaluationLog* log = nullptr;  ///< the run's journal (HarnessOptions::log); not owned, may be null
 
   /// Throws InvalidOption naming the field, its value and the bound broken.

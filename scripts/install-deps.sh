@@ -12,6 +12,7 @@ packages=(
   libgtest-dev googletest  # GoogleTest (tests)
   nlohmann-json3-dev     # JSON configs and results
   libcli11-dev           # command-line parsing (app)
+  libsqlite3-dev         # the journals of suites and studies (journal/: --resume after a crash or kill -9)
   python3-matplotlib python3-numpy  # plots in results/ (scripts/plot_*.py)
   clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the fuzz preset (scripts/fuzz.sh)
 )

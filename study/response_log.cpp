@@ -28,8 +28,8 @@ void ResponseLog::record(const optim::LoggedEvaluation& e) {
   inner_.record(with);
 }
 
-void restore_responses(const std::vector<optim::LoggedEvaluation>& evaluations, const ResponseRecorder& recorder,
-                       const ToDesign& to_design) {
+void restore_responses(const std::vector<optim::LoggedEvaluation>& evaluations,
+                       const ResponseRecorder& recorder, const ToDesign& to_design) {
   for (const auto& e : evaluations) restore(recorder, to_design(e.x), e.aux);
 }
 

@@ -30,7 +30,7 @@ class ResponseLog : public optim::EvaluationLog {
 };
 
 /// Gives the recorder the responses a finished run's journaled evaluations carry.
-void restore_responses(const std::vector<optim::LoggedEvaluation>& evaluations, const ResponseRecorder& recorder,
-                       const ToDesign& to_design);
+void restore_responses(const std::vector<optim::LoggedEvaluation>& evaluations,
+                       const ResponseRecorder& recorder, const ToDesign& to_design);
 
 }  // namespace tmdopt::study

@@ -4,6 +4,7 @@
 // another configuration's folder is refused naming the difference, SIGTERM ends a suite with the exact
 // resume command and a consistent journal, and a second process on a folder in use is refused.
 #include "app/cli_runner.hpp"
+#include "common/mini_study.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,7 +15,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-
 
 namespace tmdopt::app {
 namespace {
@@ -141,10 +141,7 @@ class Resume : public ::testing::Test {
   static void SetUpTestSuite() {
     root_ = scratch_dir() / "resume";
     fs::create_directories(root_);
-    nlohmann::json c = shipped("cases", "hongqi");  // the reference case, made small
-    c["traffic"]["motorcade"]["count"] = 2;
-    c["solver"] = {{"type", "fast"}, {"num_modes", 10}, {"time_step_s", 0.01}, {"tail_s", 0.5}};
-    case_ = write_config("resume_mini_case.json", c);
+    case_ = write_config("resume_mini_case.json", test_tools::mini_case(shipped("cases", "hongqi")));
   }
 
   /// A campaign of 3 optimisers × `seeds` seeds on the small vbtmd case, budget 15 (~10 ms per evaluation).
@@ -161,55 +158,8 @@ class Resume : public ::testing::Test {
     return write_config(name + ".json", campaign);
   }
 
-  /// The tiny study (test_study_run.cpp's sections on the small case, smaller still): ~1 s.
-  static std::string write_study() {
-    const nlohmann::json study = {
-        {"case", case_},
-        {"tmds", 3},
-        {"mu0", 0.03},
-        {"speed_sweep",
-         {{"speeds_kmh", {40, 50}},
-          {"road_classes", {"C"}},
-          {"seeds", {1}},
-          {"design_class", "C"},
-          {"envelope_points", 7}}},
-        {"dh_method",
-         {{"mu", {0.005, 0.05}},
-          {"alpha", {0.6, 1.4}},
-          {"zeta", {0.0, 0.3}},
-          {"mu_points", 3},
-          {"alpha_points", 3},
-          {"zeta_points", 3}}},
-        {"box", {{"mu", {0.003, 0.09}}, {"alpha", {0.6, 1.4}}, {"zeta", {0.0, 0.3}}}},
-        {"surfaces", {{"mu_values", {0.03}}, {"points", {3, 3}}, {"ps_spec", "ps:step=[0.1;0.1],eps=0.05"}}},
-        {"comparison",
-         {{"budget", 12},
-          {"methods",
-           {{{"label", "ergodic search"}, {"spec", "grid:points=[2;2;2]"}, {"figure", "fig17"}},
-            {{"label", "GA"},
-             {"spec", "ga:population=4,generations=3"},
-             {"seeds", {1, 2}},
-             {"figure", "fig18"}},
-            {{"label", "PS"},
-             {"spec", "ps:step=[0.1;0.1;0.1],eps=0.05"},
-             {"start_mu", 0.03},
-             {"figure", "fig20a"}},
-            {{"label", "VAPS"},
-             {"spec", "vaps:eta=[0.1;0.1;0.1],eps=0.05"},
-             {"start_mu", 0.03},
-             {"figure", "fig20a"}}}},
-          {"peers",
-           {{{"label", "nlopt_bobyqa"}, {"spec", "nlopt_bobyqa"}, {"start_mu", 0.03}},
-            {{"label", "random"}, {"spec", "random"}, {"seeds", {1, 2}}}}}}},
-        {"independent",
-         {{"budget", 15},
-          {"methods",
-           {{{"label", "PS"},
-             {"spec", "ps:step=[0.1;0.1;0.1;0.1;0.1;0.1;0.1;0.1;0.1],eps=0.05"},
-             {"start_mu", 0.03}},
-            {{"label", "random 9"}, {"spec", "random"}, {"seeds", {1, 2}}}}}}}};
-    return write_config("tiny_study.json", study);
-  }
+  /// The miniature study of test_study_run.cpp (tests/common/mini_study.hpp): ~1 s.
+  static std::string write_study() { return write_config("mini_study.json", test_tools::mini_study(case_)); }
 
   /// Runs `args` uninterrupted into `out` (copied to `reference`), then 10 times: the same with
   /// --overwrite, SIGKILL after a seeded fraction of the uninterrupted wall time, and --resume on one
@@ -236,7 +186,8 @@ class Resume : public ::testing::Test {
       const int status = wait_for(pid);
       const bool killed = WIFSIGNALED(status);
       const CliRun resumed = run_tmdopt(resume);
-      ASSERT_EQ(resumed.exit_code, 0) << "kill " << i << " after " << delay_s << " s\n" << describe(resume, resumed);
+      ASSERT_EQ(resumed.exit_code, 0) << "kill " << i << " after " << delay_s << " s\n"
+                                      << describe(resume, resumed);
       if (killed && resumed.err.find("resuming from") != std::string::npos &&
           resumed.err.find(": 0 finished runs to restore, 0 recorded") == std::string::npos)
         ++mid_run;
@@ -289,7 +240,8 @@ TEST_F(Resume, SigtermStopsWithTheResumeCommandAndAConsistentJournal) {
       [&] {
         std::error_code ec;
         for (const auto& e : fs::directory_iterator(out / "runs", ec))
-          if (fs::last_write_time(e.path(), ec) > fs::last_write_time(reference / "summary.json", ec)) return true;
+          if (fs::last_write_time(e.path(), ec) > fs::last_write_time(reference / "summary.json", ec))
+            return true;
         return false;
       },
       60);
@@ -299,7 +251,8 @@ TEST_F(Resume, SigtermStopsWithTheResumeCommandAndAConsistentJournal) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   const std::string err = read_text(scratch_dir() / "spawned_err.txt");
-  const std::string line = std::string(TMDOPT_CLI_PATH) + " suite " + campaign + " --no-plots --threads 2 --resume";
+  const std::string line =
+      std::string(TMDOPT_CLI_PATH) + " suite " + campaign + " --no-plots --threads 2 --resume";
   EXPECT_NE(err.find("stopped by SIGTERM"), std::string::npos) << err;
   ASSERT_NE(err.find("resume with:\n  " + line + "\n"), std::string::npos) << err;
   // The journal's finished runs are exactly the run files written (each written before it is journaled).

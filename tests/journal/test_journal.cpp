@@ -3,11 +3,11 @@
 // failures replayed, and the identity check naming what differs.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <unistd.h>
 
 #include "common/small_problems.hpp"
 #include "journal/journal.hpp"
@@ -220,7 +220,8 @@ TEST(Journal, AnotherConfigurationOrCodeIsRefusedNamingTheDifference) {
     Journal j(dir.string(), journal_identity("study", {{"budget", 30}}), Journal::Mode::kResume);
     FAIL() << "another command's journal was resumed";
   } catch (const JournalError& e) {
-    EXPECT_NE(std::string(e.what()).find("'tmdopt suite', not 'tmdopt study'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'tmdopt suite', not 'tmdopt study'"), std::string::npos)
+        << e.what();
   }
   // Resuming where there is no journal starts one.
   const fs::path empty = scratch("empty");

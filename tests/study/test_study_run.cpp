@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/mini_study.hpp"
 #include "problems/vbtmd_problem.hpp"
 #include "problems/vbtmd_simulated_case.hpp"
 #include "study/study_config.hpp"
@@ -36,56 +37,10 @@ class StudyRun : public ::testing::Test {
   static void SetUpTestSuite() {
     root_ = fs::temp_directory_path() / ("tmdopt_study_run_" + std::to_string(::getpid()));
     fs::create_directories(root_);
-    Json c = vbtmd::load_config("hongqi", "cases");
-    c["traffic"]["motorcade"]["count"] = 2;
-    c["solver"] = {{"type", "fast"}, {"num_modes", 10}, {"time_step_s", 0.01}, {"tail_s", 0.5}};
+    const Json c = test_tools::mini_case(vbtmd::load_config("hongqi", "cases"));
     case_path_ = (root_ / "mini_case.json").string();
     std::ofstream(case_path_) << c.dump(2);
-    const Json study = {
-        {"case", case_path_},
-        {"tmds", 3},
-        {"mu0", 0.03},
-        {"speed_sweep",
-         {{"speeds_kmh", {40, 50, 60}},
-          {"road_classes", {"C"}},
-          {"seeds", {1}},
-          {"design_class", "C"},
-          {"envelope_points", 7}}},
-        {"dh_method",
-         {{"mu", {0.005, 0.05}},
-          {"alpha", {0.6, 1.4}},
-          {"zeta", {0.0, 0.3}},
-          {"mu_points", 3},
-          {"alpha_points", 3},
-          {"zeta_points", 3}}},
-        {"box", {{"mu", {0.003, 0.09}}, {"alpha", {0.6, 1.4}}, {"zeta", {0.0, 0.3}}}},
-        {"surfaces", {{"mu_values", {0.03}}, {"points", {3, 3}}, {"ps_spec", "ps:step=[0.1;0.1],eps=0.05"}}},
-        {"comparison",
-         {{"budget", 12},
-          {"methods",
-           {{{"label", "ergodic search"}, {"spec", "grid:points=[2;2;2]"}, {"figure", "fig17"}},
-            {{"label", "GA"},
-             {"spec", "ga:population=4,generations=3"},
-             {"seeds", {1, 2}},
-             {"figure", "fig18"}},
-            {{"label", "PS"},
-             {"spec", "ps:step=[0.1;0.1;0.1],eps=0.05"},
-             {"start_mu", 0.03},
-             {"figure", "fig20a"}},
-            {{"label", "VAPS"},
-             {"spec", "vaps:eta=[0.1;0.1;0.1],eps=0.05"},
-             {"start_mu", 0.03},
-             {"figure", "fig20a"}}}},
-          {"peers",
-           {{{"label", "nlopt_bobyqa"}, {"spec", "nlopt_bobyqa"}, {"start_mu", 0.03}},
-            {{"label", "random"}, {"spec", "random"}, {"seeds", {1, 2}}}}}}},
-        {"independent",
-         {{"budget", 15},
-          {"methods",
-           {{{"label", "PS 9"},
-             {"spec", "ps:step=[0.1;0.1;0.1;0.1;0.1;0.1;0.1;0.1;0.1],eps=0.05"},
-             {"start_mu", 0.03}},
-            {{"label", "random 9"}, {"spec", "random"}, {"seeds", {1, 2}}}}}}}};
+    const Json study = test_tools::mini_study(case_path_);
     const StudyConfig config = parse_study_config(study);
     for (unsigned threads : {1u, 2u}) {
       StudyOptions o;
