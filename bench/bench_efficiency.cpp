@@ -48,12 +48,24 @@ const ProblemCase kProblems[] = {
 };
 
 // The paper's methods (its coarse grids as in the study: 6 × 9 × 9 is replaced by 5 points per variable so
-// that the 2-D and 3-D problems share one spec) and NLopt peers, each to its own stopping rule. Steps are
-// fractions of the box; eps is absolute in the variables' units.
+// that the 2-D and 3-D problems share one spec), NLopt and pagmo peers and the surrogate method, each to its
+// own stopping rule. Steps are fractions of the box; eps is absolute in the variables' units.
 const char* const kOptimizers[] = {
-    "grid:points=5",           "boundary_grid:points=5",   "ga:population=20,generations=25",
-    "ps:step=[0.1],eps=0.001", "vaps:eta=[0.1],eps=0.001", "nlopt_bobyqa",
-    "nlopt_neldermead",        "nlopt_direct_l",           "random",
+    "grid:points=5",
+    "boundary_grid:points=5",
+    "ga:population=20,generations=25",
+    "ps:step=[0.1],eps=0.001",
+    "vaps:eta=[0.1],eps=0.001",
+    "nlopt_bobyqa",
+    "nlopt_neldermead",
+    "nlopt_direct_l",
+    "random",
+    // The field's peers (issue 11): CMA-ES with IPOP restarts, DE and PSO from pagmo2, and the surrogate
+    // method. None has a stopping rule of its own on these problems: each runs to the budget.
+    "restart:inner=[pagmo_cmaes],policy=ipop",
+    "pagmo_de",
+    "pagmo_pso",
+    "dycors",
 };
 
 const Problem& problem_of(const ProblemCase& c) {

@@ -759,7 +759,7 @@ void run_study(const StudyConfig& config, const StudyOptions& options, std::ostr
   table3_rows.insert(table3_rows.end(), designs.begin(), designs.end());
   table3_rows.insert(table3_rows.end(), table3.begin() + 1, table3.end());
   md += markdown_table(tc, table3_rows);
-  tc.title = "NLopt peers and random search (same problem, same budget)";
+  tc.title = "Peers: NLopt, pagmo2, the surrogate method and random search (same problem, same budget)";
   md += "\n" + markdown_table(tc, peers);
   if (config.independent.enabled) {
     tc.title = "Beyond the paper: " + std::to_string(config.tmds) + " independent TMDs (" +
