@@ -53,7 +53,7 @@ void run_study_command(const StudyArgs& a) {
   o.journal = folder.journal.get();
   optim::enable_graceful_stop(optim::kGraceS);  // SIGINT/SIGTERM: finish the evaluations in flight, then stop
   study::run_study(config, o, std::cerr);
-  folder.dir.finish();
+  folder.finish();
 }
 }  // namespace
 

@@ -95,7 +95,7 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
     std::cout << ", " << report.ecdf_json_path << ", " << report.ecdf_csv_path;
   if (!report.exported.empty()) std::cout << ", " << report.exported.size() << " exported files";
   std::cout << "\n";
-  out_dir.finish({{"runs", report.runs.size()}, {"failed_evaluations", failed_evaluations(report.runs)}});
+  folder.finish({{"runs", report.runs.size()}, {"failed_evaluations", failed_evaluations(report.runs)}});
   if (!plots) return;
   if (!report.ecdf_json_path.empty())
     plot("plot_ecdf.py", report.ecdf_json_path,

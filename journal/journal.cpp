@@ -190,6 +190,13 @@ void Journal::check_identity(const JournalIdentity& id) {
         where + " was written by other code: " + optim::describe_json_differences(code, id.code) + again);
 }
 
+void Journal::remove(std::unique_ptr<Journal> journal) {
+  const std::string file = journal->file_;
+  journal.reset();  // closes the connection (SQLite checkpoints and drops -wal and -shm)
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(file + suffix, ec);
+}
+
 std::optional<std::string> Journal::finished(const std::string& run) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!asked_.insert(run).second)

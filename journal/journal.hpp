@@ -99,6 +99,8 @@ class Journal {
   std::size_t finished_at_open() const { return finished_at_open_; }
   std::size_t evaluations_at_open() const { return evaluations_at_open_; }
   const std::string& file() const { return file_; }
+  /// Closes the journal and deletes its files (the run completed).
+  static void remove(std::unique_ptr<Journal> journal);
 
   /// The recorded result of `run` when it finished, else nullopt. The first question about a key: each
   /// run's key may be asked once per process (a second run with the same key is an error).

@@ -9,6 +9,11 @@
 
 namespace tmdopt::journal {
 
+void JournaledFolder::finish(const nlohmann::json& summary) {
+  dir.finish(summary);
+  if (journal) Journal::remove(std::move(journal));
+}
+
 void check_resume_flags(bool resume, bool overwrite) {
   if (resume && overwrite)
     throw optim::InvalidOption(

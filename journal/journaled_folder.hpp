@@ -8,6 +8,7 @@
 //   neither      starts a new journal when the folder's last run completed, and refuses a folder whose
 //                last run was interrupted (it names --resume and --overwrite): work is never thrown away
 //                silently.
+// A completed run removes its journal (finish()).
 
 #include <iosfwd>
 #include <memory>
@@ -23,6 +24,10 @@ namespace tmdopt::journal {
 struct JournaledFolder {
   optim::OutputDir dir;
   std::unique_ptr<Journal> journal;
+
+  /// The run completed: the manifest says so (optim::OutputDir::finish) and the journal is removed — the
+  /// outputs now hold everything it did, and a completed folder (results/study) carries no database.
+  void finish(const nlohmann::json& summary = nlohmann::json::object());
 };
 
 /// Throws InvalidOption when both are given (called first, before anything is printed or claimed).
