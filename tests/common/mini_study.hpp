@@ -18,7 +18,6 @@ inline nlohmann::json mini_case(nlohmann::json hongqi) {
 
 /// The miniature study on the case file at `case_path`.
 inline nlohmann::json mini_study(const std::string& case_path) {
-  using Json = nlohmann::json;
   return {
       {"case", case_path},
       {"tmds", 3},
