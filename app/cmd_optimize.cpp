@@ -13,6 +13,7 @@
 #include "optim/json_io.hpp"
 #include "optim/parse_values.hpp"
 #include "optim/run_request.hpp"
+#include "parallel/session.hpp"
 #include "problems/builtin_problems.hpp"
 #include "provenance/provenance.hpp"
 
@@ -67,8 +68,12 @@ optim::RunRequest make_request(const OptimizeArgs& a) {
 }
 
 void run_optimize(const OptimizeArgs& args) {
-  const optim::RunRequest request = make_request(args);
-  optim::ensure_writable(args.out);  // fail before a long run, not after it
+  optim::RunRequest request = make_request(args);
+  // Under mpirun every rank runs the same optimiser and the points of each batch are spread over the
+  // ranks (optim/harness.hpp, HarnessOptions::ranks); rank 0 writes the result.
+  const parallel::Communicator& ranks = parallel::world();
+  request.ranks = &ranks;
+  if (ranks.is_root()) optim::ensure_writable(args.out);  // fail before a long run, not after it
   // Progress to stderr, at most every 5 s.
   auto last = std::chrono::steady_clock::now();
   auto progress = [&last](const optim::Harness& h) {
@@ -89,7 +94,8 @@ void run_optimize(const OptimizeArgs& args) {
        {"problem_spec", "optimizer_spec", "options_json", "budget", "seed", "threads", "cache", "start"})
     if (record.contains(key)) config[key] = record[key];
   config["record_trace"] = request.record_trace;
-  record["provenance"] = provenance::make(config, request.threads);
+  record["provenance"] = provenance::make(config, request.threads, ranks.size());
+  if (!ranks.is_root()) return;
   optim::write_json_atomic(args.out, record);
   std::cout << optim::format_summary(outcome) << "wrote         " << args.out << "\n";
 }
@@ -109,7 +115,8 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--target", args->target, "stop once an evaluation reaches f <= TARGET");
   cmd->add_option("--seed", args->seed, "seed for every random choice of the optimizer (default 0)");
   cmd->add_option("--threads", args->threads,
-                  "threads for batch evaluation of thread-safe problems (default: all cores)");
+                  "threads for batch evaluation of thread-safe problems (default: all cores; under mpirun, "
+                  "per process)");
   cmd->add_flag("--cache", args->cache,
                 "serve exactly repeated points from a cache (counted, not recomputed)");
   cmd->add_flag("--no-trace", args->no_trace, "do not record the per-evaluation trace");

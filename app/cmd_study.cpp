@@ -4,12 +4,14 @@
 // --quick is --config quick. Progress goes to stderr; results into DIR (default results/study, or
 // build/study_quick with --quick: the coarse study never lands on the committed full one).
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "app/commands.hpp"
 #include "optim/output_dir.hpp"
 #include "optim/parse_values.hpp"
 #include "optim/types.hpp"
+#include "parallel/session.hpp"
 #include "study/study_runner.hpp"
 
 namespace tmdopt::app {
@@ -43,10 +45,15 @@ void run_study_command(const StudyArgs& a) {
   const study::StudyConfig config = study::load_study_config(config_name);
   std::cerr << "tmdopt study: config '" << config_name << "', output " << o.out_dir << ", " << o.threads
             << " thread(s)\n";
-  // One run, one configuration per folder (optim/output_dir.hpp); threads do not change the results.
-  optim::OutputDir out_dir = optim::OutputDir::claim(o.out_dir, "study", config.to_json(), a.overwrite);
+  // One run, one configuration per folder (optim/output_dir.hpp); threads and ranks do not change the
+  // results. Under mpirun rank 0 alone owns the folder and writes.
+  const parallel::Communicator& ranks = parallel::world();
+  o.ranks = &ranks;
+  std::optional<optim::OutputDir> out_dir;
+  if (ranks.is_root())
+    out_dir.emplace(optim::OutputDir::claim(o.out_dir, "study", config.to_json(), a.overwrite));
   study::run_study(config, o, std::cerr);
-  out_dir.finish();
+  if (out_dir) out_dir->finish();
 }
 }  // namespace
 
@@ -60,7 +67,8 @@ void add_study_command(CLI::App& app) {
   cmd->add_flag("--quick", args->quick, "coarse grids and small budgets (configs/studies/quick.json)");
   cmd->add_option("--out", args->out,
                   "output directory (default: results/study; with --quick build/study_quick)");
-  cmd->add_option("--threads", args->threads, "threads for parallel batches (default: all cores)");
+  cmd->add_option("--threads", args->threads,
+                  "threads for parallel batches (default: all cores; under mpirun, per process)");
   cmd->add_flag("--no-plots", args->no_plots, "skip scripts/plot_study.py");
   cmd->add_flag("--overwrite", args->overwrite,
                 "write into a folder that holds the results of a different study configuration");

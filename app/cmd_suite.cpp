@@ -9,12 +9,14 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "experiment/campaign_runner.hpp"
 #include "optim/child_process.hpp"
 #include "optim/output_dir.hpp"
 #include "optim/parse_values.hpp"
+#include "parallel/session.hpp"
 #include "problems/builtin_problems.hpp"
 #include "vbtmd/config_reader.hpp"
 
@@ -57,7 +59,8 @@ std::uint64_t failed_evaluations(const std::vector<optim::RunSummary>& runs) {
   return n;
 }
 
-void run_suite(const std::string& campaign_file, const std::string& threads_text, bool overwrite) {
+void run_suite(const std::string& campaign_file, const std::string& threads_text, bool overwrite,
+               bool plots) {
   const optim::Campaign campaign = optim::Campaign::from_json(vbtmd::load_config(campaign_file, "campaigns"));
   unsigned threads = 0;
   if (!threads_text.empty()) {
@@ -75,10 +78,17 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
             << " evaluations"
             << (campaign.has_target ? ", target " + campaign.target.describe() : std::string())
             << ", COCO's 51 targets, " << (threads > 0 ? threads : campaign.threads) << " threads\n";
-  optim::OutputDir out_dir = optim::OutputDir::claim(campaign.out, "suite", campaign.to_json(), overwrite);
-  if (out_dir.previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
+  // Under mpirun: whole runs spread over the ranks; rank 0 alone owns the folder and writes (the others
+  // return from run_campaign with nothing to write).
+  const parallel::Communicator& ranks = parallel::world();
+  std::optional<optim::OutputDir> out_dir;
+  if (ranks.is_root()) {
+    out_dir.emplace(optim::OutputDir::claim(campaign.out, "suite", campaign.to_json(), overwrite));
+    if (out_dir->previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
+  }
   const experiment::CampaignReport report = experiment::run_campaign(
-      campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr, threads);
+      campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr, threads, ranks);
+  if (!ranks.is_root()) return;
   std::ifstream md(report.comparison_path);
   std::cout << md.rdbuf() << "\n";
   std::cout << "wrote " << report.runs.size() << " runs: " << report.summary_path << ", "
@@ -87,7 +97,8 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
     std::cout << ", " << report.ecdf_json_path << ", " << report.ecdf_csv_path;
   if (!report.exported.empty()) std::cout << ", " << report.exported.size() << " exported files";
   std::cout << "\n";
-  out_dir.finish({{"runs", report.runs.size()}, {"failed_evaluations", failed_evaluations(report.runs)}});
+  out_dir->finish({{"runs", report.runs.size()}, {"failed_evaluations", failed_evaluations(report.runs)}});
+  if (!plots) return;
   if (!report.ecdf_json_path.empty())
     plot("plot_ecdf.py", report.ecdf_json_path,
          (fs::path(report.ecdf_json_path).parent_path() / "ecdf.png").string());
@@ -102,11 +113,15 @@ void add_suite_command(CLI::App& app) {
   auto threads = std::make_shared<std::string>();
   cmd->add_option("campaign", *file, "campaign JSON file, or the name of one in configs/campaigns/")
       ->required();
-  cmd->add_option("--threads", *threads, "runs executed in parallel (overrides the campaign's \"threads\")");
+  cmd->add_option(
+      "--threads", *threads,
+      "runs executed in parallel (overrides the campaign's \"threads\"; under mpirun, per process)");
   auto overwrite = std::make_shared<bool>(false);
   cmd->add_flag("--overwrite", *overwrite,
                 "replace the results of a different campaign in the output folder (its runs/ files go)");
-  cmd->callback([file, threads, overwrite] { run_suite(*file, *threads, *overwrite); });
+  auto no_plots = std::make_shared<bool>(false);
+  cmd->add_flag("--no-plots", *no_plots, "skip the PNG plots (scripts/plot_ecdf.py, scripts/plot_coco.py)");
+  cmd->callback([file, threads, overwrite, no_plots] { run_suite(*file, *threads, *overwrite, !*no_plots); });
 }
 
 }  // namespace tmdopt::app

@@ -3,15 +3,31 @@
 #include <exception>
 #include <iostream>
 
+#include <optional>
+
 #include "app/commands.hpp"
+#include "app/rank_output.hpp"
 #include "optim/signal_cleanup.hpp"
+#include "parallel/session.hpp"
 #include "provenance/provenance.hpp"
 
 int main(int argc, char** argv) {
   tmdopt::provenance::mark_process_start();
   // Ctrl-C or kill: temp files removed, plotting children stopped, then the signal's own exit status.
   tmdopt::optim::install_signal_cleanup();
+  // Under mpirun / srun: MPI starts here and ends when main returns (parallel/session.hpp); rank 0 alone
+  // prints and writes (app/rank_output.hpp).
+  std::optional<tmdopt::parallel::Session> session;
+  try {
+    session.emplace(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "tmdopt: error: " << e.what() << "\n";
+    return 2;
+  }
+  const tmdopt::parallel::Communicator& ranks = tmdopt::parallel::world();
+  tmdopt::app::quiet_other_ranks(ranks);
   CLI::App app{"tmdopt: black-box optimisers on TMD design problems (Liu, Li & Yu, PLOS ONE 2019)"};
+  app.footer(tmdopt::parallel::mpi_help_text());
   app.set_version_flag("--version", tmdopt::provenance::version_line(), "print the version and git commit");
   app.require_subcommand(1);
   tmdopt::app::add_list_command(app);
@@ -30,14 +46,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Unknown flag, missing required option, bad value: CLI11's message names the option; an unknown
     // command leaves only "A subcommand is required", so name what was given instead.
-    std::cerr << "tmdopt: error: " << e.what();
+    std::string line = std::string("tmdopt: error: ") + e.what();
     if (app.get_subcommands().empty() && !app.remaining().empty())
-      std::cerr << " (got '" << app.remaining().front() << "'; see tmdopt --help)";
-    std::cerr << "\n";
-    return 2;
+      line += " (got '" + app.remaining().front() + "'; see tmdopt --help)";
+    return tmdopt::app::fail_job(ranks, line, 2);
   } catch (const std::exception& e) {
-    std::cerr << "tmdopt: error: " << e.what() << "\n";
-    return 2;
+    return tmdopt::app::fail_job(ranks, std::string("tmdopt: error: ") + e.what(), 2);
   }
   return 0;
 }

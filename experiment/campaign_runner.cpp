@@ -13,8 +13,9 @@
 
 #include "experiment/coco_export.hpp"
 #include "experiment/ioh_export.hpp"
+#include "experiment/run_codec.hpp"
+#include "optim/distributed_jobs.hpp"
 #include "optim/json_io.hpp"
-#include "optim/parallel_for.hpp"
 #include "optim/progress.hpp"
 #include "optim/run_request.hpp"
 #include "provenance/provenance.hpp"
@@ -63,7 +64,7 @@ std::string optimizer_folder(const std::string& spec) {
 
 CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<optim::Problem>& problems,
                             const optim::Registry<optim::Optimizer>& optimizers, std::ostream& log,
-                            unsigned threads_override) {
+                            unsigned threads_override, const parallel::Communicator& ranks) {
   // Everything that can be wrong is found before the first run.
   std::vector<PreparedProblem> prepared;
   for (auto& meta : campaign.expand()) {
@@ -89,7 +90,8 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
   }
   for (const auto& spec : campaign.optimizers) optimizers.create(spec);
   const fs::path out(campaign.out);
-  optim::ensure_writable_directory(campaign.run_files ? (out / "runs").string() : out.string());
+  if (ranks.is_root())
+    optim::ensure_writable_directory(campaign.run_files ? (out / "runs").string() : out.string());
 
   std::vector<Job> jobs;
   std::set<std::string> files;
@@ -118,7 +120,18 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
   CampaignReport report;
   report.runs.resize(jobs.size());
   report.histories.resize(jobs.size());
-  optim::parallel_for(jobs.size(), threads, [&](std::size_t k) {
+  optim::DistributedJobs<FinishedRun> work;
+  work.count = jobs.size();
+  // Expected cost of a run: its evaluation budget times the dimension (a bbob evaluation and most
+  // optimisers' work per evaluation grow with D); runs that stop at a target end sooner.
+  for (const Job& job : jobs) {
+    const std::size_t d = prepared[job.problem].dimension;
+    work.cost.push_back(static_cast<double>(campaign.budget_for(d)) *
+                        static_cast<double>(std::max<std::size_t>(d, 1)));
+  }
+  work.encode = encode_run;
+  work.decode = decode_run;
+  work.run = [&](std::size_t k) {
     const Job& job = jobs[k];
     const PreparedProblem& p = prepared[job.problem];
     const std::string& ospec = campaign.optimizers[job.optimizer];
@@ -144,7 +157,8 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     optim::RunOutcome outcome = optim::execute(req, own ? *own : *p.instance, *optimizer);
     const optim::Result& r = outcome.result;
 
-    optim::RunSummary& s = report.runs[k];
+    FinishedRun done;
+    optim::RunSummary& s = done.summary;
     s.problem = req.problem;
     s.optimizer = ospec;
     s.seed = job.seed;
@@ -160,7 +174,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     s.file = job.file;
     s.trace_hash = optim::trace_fingerprint(r.trace);
 
-    RunHistory& h = report.histories[k];
+    RunHistory& h = done.history;
     h.optimizer = ospec;
     h.suite = p.meta.suite;
     h.function = p.meta.function;
@@ -179,8 +193,16 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
       outcome.record["target_f"] = optim::json_number(s.target_f);
       outcome.record["evaluations_to_target"] =
           s.evaluations_to_target ? nlohmann::json(*s.evaluations_to_target) : nlohmann::json(nullptr);
-      optim::write_json_atomic((out / s.file).string(), outcome.record);
+      done.record = std::move(outcome.record);
     }
+    return done;
+  };
+  // Rank 0, one finished run at a time (its own as they end, the other ranks' after the gather): the
+  // run's file, its line or the progress display, and its slot in the report.
+  work.deliver = [&](std::size_t k, FinishedRun&& done) {
+    const PreparedProblem& p = prepared[jobs[k].problem];
+    const optim::RunSummary& s = done.summary;
+    if (campaign.run_files) optim::write_json_atomic((out / s.file).string(), done.record);
     if (run_lines) {
       std::lock_guard<std::mutex> lock(log_mutex);
       ++finished;
@@ -195,7 +217,11 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     } else {
       progress.add(1, std::numeric_limits<double>::quiet_NaN(), s.failed_evaluations);
     }
-  });
+    report.runs[k] = std::move(done.summary);
+    report.histories[k] = std::move(done.history);
+  };
+  optim::run_jobs(ranks, threads, work);
+  if (!ranks.is_root()) return CampaignReport{};
   if (!run_lines) progress.finish();
 
   // Listed problems: the per-cell statistics and the single-target ECDF of before.
@@ -227,7 +253,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
                             {"reference", report.statistics.references},
                             {"cells", cells},
                             {"runs", runs},
-                            {"provenance", provenance::make(campaign.to_json(), threads)}};
+                            {"provenance", provenance::make(campaign.to_json(), threads, ranks.size())}};
   optim::write_json_atomic(report.summary_path, summary, 1);
   std::string md;
   if (!listed.empty())

@@ -20,6 +20,7 @@
 #include "experiment/statistics.hpp"
 #include "optim/campaign.hpp"
 #include "optim/registry.hpp"
+#include "parallel/communicator.hpp"
 
 namespace tmdopt::experiment {
 
@@ -40,8 +41,13 @@ std::string optimizer_folder(const std::string& spec);
 /// Checks every spec first (creating each problem and optimiser once, so unknown names and options fail
 /// before anything runs) and that `out` is writable; then runs and writes everything listed above.
 /// `threads_override` > 0 replaces the campaign's "threads". Progress goes to `log`.
+/// With several `ranks` (an MPI job; every rank calls this with the same campaign), whole runs are spread
+/// over the ranks and each rank's threads (optim/distributed_jobs.hpp, longest expected run first); rank 0
+/// receives every finished run, writes every file and returns the report; the other ranks write nothing
+/// and return an empty report. The outputs are the same for any number of ranks and threads.
 CampaignReport run_campaign(const optim::Campaign& campaign, const optim::Registry<optim::Problem>& problems,
                             const optim::Registry<optim::Optimizer>& optimizers, std::ostream& log,
-                            unsigned threads_override = 0);
+                            unsigned threads_override = 0,
+                            const parallel::Communicator& ranks = parallel::serial());
 
 }  // namespace tmdopt::experiment

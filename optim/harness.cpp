@@ -39,6 +39,8 @@
 #include <map>
 #include <thread>
 
+#include "parallel/bytes.hpp"
+
 namespace tmdopt::optim {
 
 namespace {
@@ -279,7 +281,7 @@ std::vector<double> Harness::evaluate(const std::vector<Point>& xs) {
   for (std::size_t i = 0; i < xs.size(); ++i) check_point(xs[i], i);
   std::vector<double> fs;
   fs.reserve(xs.size());
-  if (pool_ && xs.size() > 1)
+  if (distributed() || (pool_ && xs.size() > 1))
     evaluate_parallel(xs, fs);
   else
     evaluate_sequential(xs, fs);
@@ -299,6 +301,7 @@ double Harness::trace_clock_s() {
 
 double Harness::evaluate(const Point& x) {
   if (budget_stop_) throw BudgetExhausted(*budget_stop_, budget_message_);
+  if (distributed()) return evaluate(std::vector<Point>{x}).front();  // one rank computes, all record
   check_point(x, 0);
   // With a wall-time limit the clock is read before the evaluation (the check) and after it (the trace's
   // time); without one, only for the trace, and grouped while evaluations are fast (trace_clock_s).
@@ -337,7 +340,7 @@ void Harness::evaluate_sequential(const std::vector<Point>& xs, std::vector<doub
 
 void Harness::evaluate_parallel(const std::vector<Point>& xs, std::vector<double>& fs) {
   const Budget& b = options_.budget;
-  const double start_s = elapsed_s();
+  const double start_s = distributed() ? common_elapsed_s() : elapsed_s();
   if (limit_before_next(start_s)) stop_run();
   // The prefix the evaluation budget covers.
   std::size_t m = xs.size();
@@ -365,13 +368,16 @@ void Harness::evaluate_parallel(const std::vector<Point>& xs, std::vector<double
     todo.push_back(i);
   }
   const double max_wall_s = b.max_wall_time_s;
-  pool_->run(todo.size(), [&](std::size_t k) {
-    Outcome& o = out[todo[k]];
-    if (elapsed_s() >= max_wall_s) return;  // the wall-time limit is checked before each evaluation
-    o.started = true;
-    compute(xs[todo[k]], o);
-    o.elapsed_s = elapsed_s();
-  });
+  if (distributed())
+    compute_distributed(xs, todo, out, max_wall_s);
+  else
+    pool_->run(todo.size(), [&](std::size_t k) {
+      Outcome& o = out[todo[k]];
+      if (elapsed_s() >= max_wall_s) return;  // the wall-time limit is checked before each evaluation
+      o.started = true;
+      compute(xs[todo[k]], o);
+      o.elapsed_s = elapsed_s();
+    });
 
   // Record in batch order, stopping where a single-threaded run would have stopped.
   for (std::size_t i = 0; i < m; ++i) {
@@ -384,7 +390,9 @@ void Harness::evaluate_parallel(const std::vector<Point>& xs, std::vector<double
         o.started = true;
         o.elapsed_s = first.elapsed_s;
       } else {  // failures are not cached: computed again, as with threads = 1
-        if (limit_before_next(elapsed_s())) stop_run();
+        // (Distributed: every rank computes it, and the wall-time check is the batch start's common one,
+        // so that no rank stops where another goes on.)
+        if (limit_before_next(distributed() ? start_s : elapsed_s())) stop_run();
         o.started = true;
         compute(xs[i], o);
         o.elapsed_s = elapsed_s();
@@ -400,6 +408,58 @@ void Harness::evaluate_parallel(const std::vector<Point>& xs, std::vector<double
   if (m < xs.size()) {
     limit_before_next(elapsed_s());
     stop_run();
+  }
+}
+
+double Harness::common_elapsed_s() const {
+  // Without a wall-time limit no decision reads the clock: no message is needed.
+  if (!std::isfinite(options_.budget.max_wall_time_s)) return elapsed_s();
+  parallel::ByteWriter w;
+  w.put(elapsed_s());
+  const std::string root = options_.ranks->broadcast(w.bytes());
+  return parallel::ByteReader(root).get<double>();
+}
+
+void Harness::compute_distributed(const std::vector<Point>& xs, const std::vector<std::size_t>& todo,
+                                  std::vector<Outcome>& out, double max_wall_s) {
+  // Rank q computes todo[block(q)], block(q) = [T q / R, T (q + 1) / R): contiguous, sizes differing by at
+  // most one (points of one batch cost about the same; a rank past T gets none and only waits).
+  const parallel::Communicator& comm = *options_.ranks;
+  const std::size_t ranks = comm.size(), t = todo.size();
+  auto block_begin = [&](std::size_t q) { return t * q / ranks; };
+  const std::size_t lo = block_begin(comm.rank()), hi = block_begin(comm.rank() + 1);
+  auto one = [&](std::size_t k) {
+    Outcome& o = out[todo[k]];
+    if (elapsed_s() >= max_wall_s) return;  // the wall-time limit is checked before each evaluation
+    o.started = true;
+    compute(xs[todo[k]], o);
+    o.elapsed_s = elapsed_s();
+  };
+  if (pool_)
+    pool_->run(hi - lo, [&](std::size_t i) { one(lo + i); });
+  else
+    for (std::size_t k = lo; k < hi; ++k) one(k);
+  parallel::ByteWriter w;
+  for (std::size_t k = lo; k < hi; ++k) {
+    const Outcome& o = out[todo[k]];
+    w.put(o.f);
+    w.put(static_cast<std::uint8_t>(o.status));
+    w.put(static_cast<std::uint8_t>(o.started));
+    w.put(o.elapsed_s);
+    w.put_string(o.error);
+  }
+  const std::vector<std::string> parts = comm.all_gather(w.take());
+  for (std::size_t q = 0; q < ranks; ++q) {
+    if (q == comm.rank()) continue;
+    parallel::ByteReader in(parts[q]);
+    for (std::size_t k = block_begin(q); k < block_begin(q + 1); ++k) {
+      Outcome& o = out[todo[k]];  // its hash (cache) was set by the plan, the same on every rank
+      o.f = in.get<double>();
+      o.status = static_cast<EvalStatus>(in.get<std::uint8_t>());
+      o.started = in.get<std::uint8_t>() != 0;
+      o.elapsed_s = in.get<double>();
+      o.error = in.get_string();
+    }
   }
 }
 

@@ -20,6 +20,7 @@
 #include "optim/problem.hpp"
 #include "optim/result.hpp"
 #include "optim/trace_store.hpp"
+#include "parallel/communicator.hpp"
 
 namespace tmdopt::optim {
 
@@ -38,6 +39,14 @@ struct HarnessOptions {
   bool record_trace = true;  ///< keep every evaluation in memory for the result
   bool cache = false;    ///< serve exactly repeated points from a cache (counted as requested, not unique)
   unsigned threads = 1;  ///< threads for batch evaluation (used only when problem.thread_safe())
+  /// The ranks of an MPI job that share this run (parallel/communicator.hpp), or null: this process alone.
+  /// With more than one rank, every rank runs the same optimiser with the same seed on its own harness;
+  /// each batch's points to compute are split into one contiguous block per rank (each block on the
+  /// rank's `threads`), and every rank receives every outcome (all_gather), so all harnesses record the
+  /// same values in batch order and every optimiser asks the same next batch. Single-point evaluations
+  /// are batches of one (computed by rank 0, received by the others). Wall-time decisions are rank 0's
+  /// clock, broadcast. Values, trace and counts equal a one-process run's (elapsed times aside).
+  const parallel::Communicator* ranks = nullptr;
   /// Called after each batch with the harness, for progress display. May be empty.
   std::function<void(const class Harness&)> on_progress;
 };
@@ -97,6 +106,10 @@ class Harness {
   [[noreturn]] void stop_run();
   void evaluate_sequential(const std::vector<Point>& xs, std::vector<double>& fs);
   void evaluate_parallel(const std::vector<Point>& xs, std::vector<double>& fs);
+  bool distributed() const { return options_.ranks != nullptr && options_.ranks->size() > 1; }
+  double common_elapsed_s() const;
+  void compute_distributed(const std::vector<Point>& xs, const std::vector<std::size_t>& todo,
+                           std::vector<Outcome>& out, double max_wall_s);
 
   const Problem& problem_;
   std::size_t dimension_;  ///< problem_.dimension(), read once

@@ -50,6 +50,7 @@ RunOutcome execute(const RunRequest& request, const Problem& problem, Optimizer&
   options.harness.record_trace = request.record_trace;
   options.harness.cache = request.cache;
   options.harness.threads = request.threads;
+  options.harness.ranks = request.ranks;
   options.harness.on_progress = std::move(on_progress);
   options.seed = request.seed;
   options.start = request.start;

@@ -30,6 +30,9 @@ struct RunRequest {
   bool trace_in_record = true;  ///< with record_trace: also write the trace into the JSON record
   bool build_record = true;     ///< build the JSON record at all (a campaign without run files skips it)
   std::optional<Point> start;   ///< start point override (else the problem's own)
+  /// The ranks of an MPI job that share this one run (HarnessOptions::ranks), or null: this process alone.
+  /// Not part of the record: ranks change where the points are computed, never the result.
+  const parallel::Communicator* ranks = nullptr;
 
   /// Throws InvalidOption naming the field, its value and the bound broken.
   void validate() const;

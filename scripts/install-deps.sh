@@ -14,6 +14,7 @@ packages=(
   libcli11-dev           # command-line parsing (app)
   python3-matplotlib python3-numpy  # plots in results/ (scripts/plot_*.py)
   clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the fuzz preset (scripts/fuzz.sh)
+  libopenmpi-dev openmpi-bin  # MPI (parallel/): mpirun -np N tmdopt suite|study|optimize across processes and nodes; optional, the build works without
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -36,6 +36,7 @@ MethodRun run_method(const optim::Problem& search, const ResponseRecorder& recor
   options.harness.budget.max_evaluations = request.budget;
   options.harness.cache = true;  // revisits are counted as requested, computed once (unique)
   options.harness.threads = request.threads;
+  options.harness.ranks = request.ranks;
   const std::size_t slot =
       progress.start_run(request.label + (request.seed != 0 ? " seed " + std::to_string(request.seed) : ""));
   options.harness.on_progress = [&progress, slot](const optim::Harness& h) { progress.on_harness(slot, h); };

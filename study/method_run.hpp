@@ -47,6 +47,9 @@ struct MethodRequest {
   std::uint64_t budget = 0;           ///< hard evaluation budget (0 = none: the optimiser must stop itself)
   std::optional<optim::Point> start;  ///< start point in the search problem's variables
   unsigned threads = 1;
+  /// The ranks that share this one run, each batch's points spread over them (HarnessOptions::ranks);
+  /// null: this process alone.
+  const parallel::Communicator* ranks = nullptr;
 };
 
 /// Runs `request` on `search` (the recorder itself or a view of it); `to_design` maps a point of

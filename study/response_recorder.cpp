@@ -31,4 +31,9 @@ problems::PeakResponse ResponseRecorder::response(const optim::Point& x) const {
   return r;
 }
 
+void ResponseRecorder::remember(const optim::Point& x, const problems::PeakResponse& r) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  memory_.emplace(x, r);
+}
+
 }  // namespace tmdopt::study

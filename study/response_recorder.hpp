@@ -30,6 +30,8 @@ class ResponseRecorder : public optim::Problem {
   std::optional<problems::PeakResponse> recorded(const optim::Point& x) const;
   /// The same: recorded, or simulated now (and recorded).
   problems::PeakResponse response(const optim::Point& x) const;
+  /// Records r at x as if x had been evaluated here (responses computed by another rank of an MPI job).
+  void remember(const optim::Point& x, const problems::PeakResponse& r) const;
   const problems::VbtmdProblem& problem() const { return *problem_; }
   std::shared_ptr<const problems::VbtmdProblem> problem_ptr() const { return problem_; }
 

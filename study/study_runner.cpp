@@ -10,8 +10,8 @@
 #include <optional>
 #include <ostream>
 
+#include "optim/distributed_jobs.hpp"
 #include "optim/json_io.hpp"
-#include "optim/parallel_for.hpp"
 #include "optim/progress.hpp"
 #include "optim/registry.hpp"
 #include "problems/den_hartog_view.hpp"
@@ -19,6 +19,7 @@
 #include "provenance/provenance.hpp"
 #include "study/fixed_variables_problem.hpp"
 #include "study/method_run.hpp"
+#include "study/method_run_codec.hpp"
 #include "study/response_recorder.hpp"
 #include "study/spectrum.hpp"
 #include "study/study_outputs.hpp"
@@ -48,8 +49,16 @@ struct Context {
   optim::Progress& progress;
   std::shared_ptr<const SimulatedCase> design_case;  // the case file as given (speed, class, seed)
   std::shared_ptr<const ResponseRecorder> table;     // n-TMD problem on config.box (Table 3 instance)
+  const parallel::Communicator& ranks;               // the MPI job's ranks (one: this process alone)
   Json study = Json::object();
+  bool root() const { return ranks.is_root(); }
 };
+
+/// Rank 0 writes every figure; the other ranks write nothing.
+void write_figure_on_root(const Context& ctx, const std::string& name, const Json& json,
+                          const CsvTable& csv) {
+  if (ctx.root()) write_figure(ctx.options.out_dir, name, json, csv);
+}
 
 VbtmdOptions problem_options(const StudyConfig& c, std::size_t tmds, const Range& mu, const Range& alpha,
                              const Range& zeta, double mu0) {
@@ -130,6 +139,7 @@ MethodRequest request(const Context& ctx, const std::string& label, const std::s
   r.budget = ctx.config.comparison.budget;
   r.start = std::move(start);
   r.threads = ctx.options.threads;
+  r.ranks = &ctx.ranks;  // one run on every rank, its batches spread; run_methods spreads whole runs instead
   r.figure = figure;
   return r;
 }
@@ -151,17 +161,35 @@ void section_speed_sweep(Context& ctx) {
     for (double v : s.speeds_kmh)
       for (std::uint64_t seed : s.seeds) points.push_back({k, v, seed, {}, 0});
   ctx.progress.begin("speed sweep: " + std::to_string(points.size()) + " simulations without TMD");
-  // Each point is its own prepared case (speed and road change the traffic schedule and the profile).
-  optim::parallel_for(points.size(), ctx.options.threads, [&](std::size_t i) {
+  // Each point is its own prepared case (speed and road change the traffic schedule and the profile),
+  // one job each, spread over the ranks and their threads; rank 0 gets every point and goes on alone.
+  struct Peaks {
+    problems::PeakResponse peak;
+    double static_peak_m = 0;
+  };
+  optim::DistributedJobs<Peaks> work;
+  work.count = points.size();
+  work.run = [&](std::size_t i) {
     CaseOverrides o;
     o.road_class = points[i].road_class;
     o.speed_kmh = points[i].speed_kmh;
     o.road_seed = points[i].seed;
     const auto c = SimulatedCase::make(ctx.config.case_name, o, ctx.design_case->modal_basis());
-    points[i].peak = c->untreated();
-    points[i].static_peak_m = c->static_peak_displacement_m();
+    return Peaks{c->untreated(), c->static_peak_displacement_m()};
+  };
+  work.encode = [](const Peaks& p) {
+    parallel::ByteWriter w;
+    w.put(p);
+    return w.take();
+  };
+  work.decode = [](const std::string& bytes) { return parallel::ByteReader(bytes).get<Peaks>(); };
+  work.deliver = [&](std::size_t i, Peaks&& p) {
+    points[i].peak = p.peak;
+    points[i].static_peak_m = p.static_peak_m;
     ctx.progress.add(1);
-  });
+  };
+  optim::run_jobs(ctx.ranks, ctx.options.threads, work);
+  if (!ctx.root()) return;
 
   // IM = R_dyn / R_sta − 1 (paper Eq 12), R_sta the static peak at the same speed's traffic (quasi-static
   // passage: independent of speed), averaged over seeds.
@@ -215,7 +243,7 @@ void section_speed_sweep(Context& ctx) {
          {"design_class", s.design_class},
          {"resonant_speeds_kmh", resonant},
          {"paper_resonant_speeds_kmh", {50, 90}}};
-  write_figure(ctx.options.out_dir, "fig11_impact_factor", j, csv);
+  write_figure_on_root(ctx, "fig11_impact_factor", j, csv);
   ctx.study["speed_sweep"] = {{"resonant_speeds_kmh", resonant}, {"design_class", s.design_class}};
 
   const StaticEnvelope env = ctx.design_case->static_envelope(s.envelope_points);
@@ -227,13 +255,13 @@ void section_speed_sweep(Context& ctx) {
     lo.push_back(env.min_displacement_m[i] * 1e3);
     hi.push_back(env.max_displacement_m[i] * 1e3);
   }
-  write_figure(ctx.options.out_dir, "fig10_static_envelope",
-               {{"figure", "fig10"},
-                {"s_m", env.s_m},
-                {"min_displacement_mm", lo},
-                {"max_displacement_mm", hi},
-                {"supports_m", env.supports_m}},
-               ecsv);
+  write_figure_on_root(ctx, "fig10_static_envelope",
+                       {{"figure", "fig10"},
+                        {"s_m", env.s_m},
+                        {"min_displacement_mm", lo},
+                        {"max_displacement_mm", hi},
+                        {"supports_m", env.supports_m}},
+                       ecsv);
 }
 
 /// The speeds of the case's vehicles (km/h), for the record.
@@ -291,21 +319,21 @@ void section_spectrum(Context& ctx) {
     damp.push_back(sd.amplitudes[i] * 1e3);
   }
   const Json& sweep = ctx.study["speed_sweep"];
-  write_figure(ctx.options.out_dir, "fig12_spectrum",
-               {{"figure", "fig12"},
-                {"case", c.label()},
-                {"speed_kmh", vehicle_speeds_kmh(c)},
-                {"sweep_resonant_speeds_kmh", sweep["resonant_speeds_kmh"]},
-                {"frequencies_hz", sp.frequencies_hz},
-                {"displacement_amplitude_mm", amp},
-                {"dynamic_displacement_amplitude_mm", damp},
-                {"peak_frequency_hz", fpeak},
-                {"total_peak_frequency_hz", fpeak_total},
-                {"mode_band_relative", kModeBand},
-                {"modes", jm},
-                {"controlled_mode", cm},
-                {"case_mode_frequency_hz", c.mode().frequency_hz}},
-               csv);
+  write_figure_on_root(ctx, "fig12_spectrum",
+                       {{"figure", "fig12"},
+                        {"case", c.label()},
+                        {"speed_kmh", vehicle_speeds_kmh(c)},
+                        {"sweep_resonant_speeds_kmh", sweep["resonant_speeds_kmh"]},
+                        {"frequencies_hz", sp.frequencies_hz},
+                        {"displacement_amplitude_mm", amp},
+                        {"dynamic_displacement_amplitude_mm", damp},
+                        {"peak_frequency_hz", fpeak},
+                        {"total_peak_frequency_hz", fpeak_total},
+                        {"mode_band_relative", kModeBand},
+                        {"modes", jm},
+                        {"controlled_mode", cm},
+                        {"case_mode_frequency_hz", c.mode().frequency_hz}},
+                       csv);
   ctx.study["spectrum"] = {{"peak_frequency_hz", fpeak}, {"controlled_mode", cm}};
 }
 
@@ -416,7 +444,7 @@ MethodGroup section_dh(Context& ctx) {
     }
     Json j{{"figure", std::string("fig1") + char('3' + k)}, {"variable", vars[k]}, {"designs", designs}};
     if (k == 2) j["transfer_to_n_tmds"] = transfer;
-    write_figure(ctx.options.out_dir, names[k], j, csv);
+    write_figure_on_root(ctx, names[k], j, csv);
   }
   return many.group;
 }
@@ -472,7 +500,7 @@ void section_surfaces(Context& ctx) {
            {"evaluations", ps.result.evaluations}}},
          {"dh_point", {{"alpha", dh.alpha}, {"zeta", dh.zeta}}}});
   }
-  write_figure(ctx.options.out_dir, "fig16_surfaces", {{"figure", "fig16"}, {"surfaces", surfaces}}, csv);
+  write_figure_on_root(ctx, "fig16_surfaces", {{"figure", "fig16"}, {"surfaces", surfaces}}, csv);
 }
 
 // ---- 5. Table 3 and the peer table ----
@@ -511,14 +539,37 @@ std::vector<MethodGroup> run_methods(Context& ctx, const std::vector<MethodConfi
     }
     groups.push_back(std::move(g));
   }
-  const unsigned workers =
-      std::max(1u, std::min<unsigned>(ctx.options.threads, static_cast<unsigned>(jobs.size())));
-  if (workers > 1)
-    for (Job& j : jobs) j.request.threads = 1;
+  // Whole runs spread over the ranks (longest expected first) and each rank's threads; rank 0 gets every
+  // run, the others' with the responses their recorders kept along the path.
+  const std::size_t ranks = ctx.ranks.size();
+  const std::size_t per_rank = (jobs.size() + ranks - 1) / std::max<std::size_t>(ranks, 1);
+  const unsigned workers = std::max(
+      1u, std::min<unsigned>(ctx.options.threads, static_cast<unsigned>(std::max<std::size_t>(per_rank, 1))));
+  for (Job& j : jobs) {
+    j.request.ranks = nullptr;  // the run is one rank's
+    if (workers > 1) j.request.threads = 1;
+  }
   std::vector<std::optional<MethodRun>> done(jobs.size());
-  optim::parallel_for(jobs.size(), workers, [&](std::size_t i) {
-    done[i] = run_method(problem, problem, kIdentity, jobs[i].request, ctx.progress);
-  });
+  optim::DistributedJobs<MethodRun> work;
+  work.count = jobs.size();
+  for (const Job& j : jobs) {
+    const std::string name = optim::Spec::parse(j.request.spec).name;
+    const bool local = name == "ps" || name == "vaps";  // stop long before the budget (planned_evaluations)
+    work.cost.push_back(static_cast<double>(local ? std::min<std::uint64_t>(budget, 150) : budget));
+  }
+  work.run = [&](std::size_t i) {
+    return run_method(problem, problem, kIdentity, jobs[i].request, ctx.progress);
+  };
+  work.encode = [&](const MethodRun& run) { return encode_method_run(run, problem); };
+  work.decode = [&](const std::string& bytes) {
+    MethodRun run = decode_method_run(bytes, problem);
+    ctx.progress.add(run.result.evaluations, std::numeric_limits<double>::quiet_NaN(),
+                     run.result.failed_evaluations);  // counted where it ran, on the other rank
+    return run;
+  };
+  work.deliver = [&](std::size_t i, MethodRun&& run) { done[i] = std::move(run); };
+  optim::run_jobs(ctx.ranks, workers, work);
+  if (!ctx.root()) return groups;
   for (std::size_t i = 0; i < jobs.size(); ++i) groups[jobs[i].group].runs.push_back(std::move(*done[i]));
   return groups;
 }
@@ -551,9 +602,9 @@ void write_process_figure(Context& ctx, const std::string& name, const std::stri
   const ResponseRecorder& rec = recorder ? *recorder : *ctx.table;
   Json jr = Json::array();
   for (const MethodRun* r : runs) jr.push_back(path_json(*r, rec, kIdentity));
-  write_figure(ctx.options.out_dir, name,
-               {{"title", title}, {"variable_names", rec.variable_names()}, {"log_x", log_x}, {"runs", jr}},
-               path_csv(jr, rec.variable_names()));
+  write_figure_on_root(
+      ctx, name, {{"title", title}, {"variable_names", rec.variable_names()}, {"log_x", log_x}, {"runs", jr}},
+      path_csv(jr, rec.variable_names()));
 }
 
 void process_figures(Context& ctx, const std::vector<MethodGroup>& groups) {
@@ -598,6 +649,7 @@ std::vector<MethodGroup> section_independent(Context& ctx) {
   const auto rec = make_recorder(
       ctx, o, "vbtmd:case=" + c.case_name + ",tmds=" + std::to_string(c.tmds) + ",layout=independent");
   std::vector<MethodGroup> groups = run_methods(ctx, c.independent.methods, *rec, c.independent.budget);
+  if (!ctx.root()) return groups;
   std::vector<const MethodRun*> runs;
   for (const auto& g : groups)
     if (!g.runs.empty()) runs.push_back(&g.runs[median_run(g)]);
@@ -627,16 +679,16 @@ void section_histories(Context& ctx, const MethodGroup& best) {
     w0.push_back(without.displacement_m[i] * 1e3);
     w1.push_back(with.displacement_m[i] * 1e3);
   }
-  write_figure(ctx.options.out_dir, "fig22_time_histories",
-               {{"figure", "fig22"},
-                {"design_from", best.label},
-                {"design", run.design},
-                {"t_s", without.time_s},
-                {"without_tmd_displacement_mm", w0},
-                {"with_tmd_displacement_mm", w1},
-                {"without_tmd_acceleration_m_s2", without.acceleration_m_s2},
-                {"with_tmd_acceleration_m_s2", with.acceleration_m_s2}},
-               csv);
+  write_figure_on_root(ctx, "fig22_time_histories",
+                       {{"figure", "fig22"},
+                        {"design_from", best.label},
+                        {"design", run.design},
+                        {"t_s", without.time_s},
+                        {"without_tmd_displacement_mm", w0},
+                        {"with_tmd_displacement_mm", w1},
+                        {"without_tmd_acceleration_m_s2", without.acceleration_m_s2},
+                        {"with_tmd_acceleration_m_s2", with.acceleration_m_s2}},
+                       csv);
   const AmplitudeSpectrum a0 = amplitude_spectrum(without.acceleration_m_s2, without.dt_s, 15.0);
   const AmplitudeSpectrum a1 = amplitude_spectrum(with.acceleration_m_s2, with.dt_s, 15.0);
   CsvTable scsv{
@@ -645,16 +697,17 @@ void section_histories(Context& ctx, const MethodGroup& best) {
   for (std::size_t i = 0; i < a0.frequencies_hz.size() && i < a1.frequencies_hz.size(); ++i)
     scsv.rows.push_back({a0.frequencies_hz[i], a0.amplitudes[i], a1.amplitudes[i]});
   const double f_s = ctx.design_case->mode().frequency_hz;
-  write_figure(ctx.options.out_dir, "fig23_acceleration_spectra",
-               {{"figure", "fig23"},
-                {"frequencies_hz", a0.frequencies_hz},
-                {"without_tmd_acceleration_amplitude_m_s2", a0.amplitudes},
-                {"with_tmd_acceleration_amplitude_m_s2", a1.amplitudes},
-                {"controlled_mode", {{"frequency_hz", f_s}}},
-                {"peak_near_controlled_mode",
-                 {{"without_tmd_acceleration_amplitude_m_s2", band_peak_amplitude(a0, f_s, kModeBand)},
-                  {"with_tmd_acceleration_amplitude_m_s2", band_peak_amplitude(a1, f_s, kModeBand)}}}},
-               scsv);
+  write_figure_on_root(
+      ctx, "fig23_acceleration_spectra",
+      {{"figure", "fig23"},
+       {"frequencies_hz", a0.frequencies_hz},
+       {"without_tmd_acceleration_amplitude_m_s2", a0.amplitudes},
+       {"with_tmd_acceleration_amplitude_m_s2", a1.amplitudes},
+       {"controlled_mode", {{"frequency_hz", f_s}}},
+       {"peak_near_controlled_mode",
+        {{"without_tmd_acceleration_amplitude_m_s2", band_peak_amplitude(a0, f_s, kModeBand)},
+         {"with_tmd_acceleration_amplitude_m_s2", band_peak_amplitude(a1, f_s, kModeBand)}}}},
+      scsv);
 }
 
 std::uint64_t planned_evaluations(const StudyConfig& c) {
@@ -695,13 +748,14 @@ void run_plots(const StudyOptions& o, std::ostream& log) {
 }  // namespace
 
 void run_study(const StudyConfig& config, const StudyOptions& options, std::ostream& log) {
-  optim::ensure_writable_directory(options.out_dir);
+  const parallel::Communicator& ranks = options.ranks ? *options.ranks : parallel::serial();
+  if (ranks.is_root()) optim::ensure_writable_directory(options.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   optim::Progress progress(
       log, planned_evaluations(config),
       {.label = "tmdopt study", .unit = "evaluations", .interval_s = 5.0, .bar = optim::is_terminal(log)});
   progress.begin("preparing the reference case '" + config.case_name + "'");
-  Context ctx{config, options, log, progress, SimulatedCase::make(config.case_name, {}), nullptr};
+  Context ctx{config, options, log, progress, SimulatedCase::make(config.case_name, {}), nullptr, ranks};
   ctx.table = make_recorder(
       ctx, problem_options(config, config.tmds, config.box.mu, config.box.alpha, config.box.zeta, config.mu0),
       "vbtmd:case=" + config.case_name + ",tmds=" + std::to_string(config.tmds));
@@ -717,7 +771,7 @@ void run_study(const StudyConfig& config, const StudyOptions& options, std::ostr
                             {"peak_acceleration_m_s2", c.untreated().acceleration_m_s2},
                             {"static_peak_displacement_mm", c.static_peak_displacement_m() * 1e3}};
   ctx.study["threads"] = options.threads;
-  ctx.study["provenance"] = provenance::make(config.to_json(), options.threads);
+  ctx.study["provenance"] = provenance::make(config.to_json(), options.threads, ranks.size());
   Json timing = Json::object();
   auto timed = [&](const std::string& name, auto&& f) {
     const auto s = std::chrono::steady_clock::now();
@@ -726,7 +780,7 @@ void run_study(const StudyConfig& config, const StudyOptions& options, std::ostr
   };
 
   timed("speed_sweep", [&] { section_speed_sweep(ctx); });
-  timed("spectrum", [&] { section_spectrum(ctx); });
+  if (ctx.root()) timed("spectrum", [&] { section_spectrum(ctx); });
   MethodGroup dh;
   timed("dh_method", [&] { dh = section_dh(ctx); });
   timed("surfaces", [&] { section_surfaces(ctx); });
@@ -738,6 +792,7 @@ void run_study(const StudyConfig& config, const StudyOptions& options, std::ostr
   timed("peers", [&] { peers = run_methods(ctx, config.comparison.peers); });
   std::vector<MethodGroup> independent;
   if (config.independent.enabled) timed("independent", [&] { independent = section_independent(ctx); });
+  if (!ctx.root()) return;  // rank 0 has every run now and writes everything
   process_figures(ctx, table3);
   const MethodGroup* best = nullptr;
   for (const auto& g : table3)

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "parallel/communicator.hpp"
 #include "study/study_config.hpp"
 
 namespace tmdopt::study {
@@ -18,6 +19,12 @@ struct StudyOptions {
   unsigned threads = 1;                   ///< threads of the harness's parallel batches
   bool plot = true;                       ///< run scripts/plot_study.py at the end
   std::string plot_script;                ///< path of plot_study.py (empty = <source>/scripts/plot_study.py)
+  /// The ranks of an MPI job running this study together (every rank calls run_study with the same
+  /// config), or null: this process alone. The speed sweep's simulations and the runs of each table are
+  /// spread over the ranks as whole jobs (optim/distributed_jobs.hpp); the DH sweeps, the surfaces and
+  /// the fixed designs run on every rank with each batch's points spread (optim/harness.hpp). Rank 0
+  /// writes every file; the outputs are the same for any number of ranks.
+  const parallel::Communicator* ranks = nullptr;
 };
 
 /// Runs every section; progress on `log`. Throws on bad configuration or unwritable output.

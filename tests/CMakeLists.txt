@@ -64,3 +64,18 @@ add_test(NAME results_readme_numbers_catches_a_wrong_number
 set_tests_properties(results_readme_numbers results_readme_numbers_catches_a_wrong_number PROPERTIES LABELS results)
 set_tests_properties(results_readme_numbers_catches_a_wrong_number PROPERTIES
                      PASS_REGULAR_EXPRESSION "1 of 3 tagged numbers disagree.*printed 2\\.099 but the outputs give 1\\.99")
+
+# MPI (issue 12): the same outputs from one process and from mpirun -np 2 and 3 (tests/mpi/check_ranks.py:
+# a batch optimiser on an analytic problem and on the miniature vbtmd case, a small campaign, the tiny
+# study), and ranks > 0 write nothing. Without the MPI component each test says so and is skipped.
+foreach(kind optimize optimize_vbtmd suite study)
+  if(TMDOPT_WITH_MPI)
+    add_test(NAME mpi_ranks_${kind}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_ranks.py ${kind}
+                     --tmdopt $<TARGET_FILE:tmdopt> --mpiexec ${MPIEXEC_EXECUTABLE} --ranks 2 3)
+  else()
+    add_test(NAME mpi_ranks_${kind}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_ranks.py --not-built)
+  endif()
+  set_tests_properties(mpi_ranks_${kind} PROPERTIES LABELS mpi SKIP_RETURN_CODE 77)
+endforeach()

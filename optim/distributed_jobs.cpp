@@ -1,0 +1,31 @@
+#include "optim/distributed_jobs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace tmdopt::optim {
+
+std::vector<unsigned> assign_jobs(const std::vector<double>& cost, unsigned ranks) {
+  if (ranks == 0) throw std::invalid_argument("assign_jobs: 0 ranks");
+  for (std::size_t k = 0; k < cost.size(); ++k)
+    if (!(cost[k] >= 0.0) || !std::isfinite(cost[k]))
+      throw std::invalid_argument("assign_jobs: cost of job " + std::to_string(k) +
+                                  " must be finite and >= 0");
+  std::vector<std::size_t> order(cost.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  // (assigned cost, assigned jobs) per rank: zero-cost jobs still spread one per rank in turn.
+  std::vector<std::pair<double, std::size_t>> load(ranks, {0.0, 0});
+  std::vector<unsigned> owner(cost.size(), 0);
+  for (std::size_t k : order) {
+    const auto r = static_cast<unsigned>(std::min_element(load.begin(), load.end()) - load.begin());
+    owner[k] = r;
+    load[r].first += cost[k];
+    ++load[r].second;
+  }
+  return owner;
+}
+
+}  // namespace tmdopt::optim

@@ -1,0 +1,78 @@
+#include "optim/result_codec.hpp"
+
+namespace tmdopt::optim {
+
+using parallel::ByteReader;
+using parallel::ByteWriter;
+
+void put_point(ByteWriter& w, const Point& x) {
+  w.put<std::uint64_t>(x.size());
+  for (double v : x) w.put(v);
+}
+
+Point get_point(ByteReader& in) {
+  Point x(in.get<std::uint64_t>());
+  for (double& v : x) v = in.get<double>();
+  return x;
+}
+
+void put_result(ByteWriter& w, const Result& r) {
+  w.put_string(r.optimizer);
+  w.put_string(r.problem);
+  put_point(w, r.best_x);
+  w.put(r.best_f);
+  w.put(r.evaluations);
+  w.put(r.unique_evaluations);
+  w.put(r.failed_evaluations);
+  w.put(r.iterations);
+  w.put(r.termination);
+  w.put_string(r.message);
+  w.put(r.wall_time_s);
+  w.put(r.seed);
+  w.put<std::uint64_t>(r.trace.size());
+  for (const TraceEntry& e : r.trace) {
+    w.put(e.index);
+    put_point(w, e.x);
+    w.put(e.f);
+    w.put(e.best_f);
+    w.put(e.elapsed_s);
+    w.put(e.status);
+    w.put(e.cached);
+    w.put_string(e.error);
+  }
+  const std::vector<std::uint8_t> cbor =
+      r.details.is_null() ? std::vector<std::uint8_t>{} : nlohmann::json::to_cbor(r.details);
+  w.put_string(std::string(cbor.begin(), cbor.end()));
+}
+
+Result get_result(ByteReader& in) {
+  Result r;
+  r.optimizer = in.get_string();
+  r.problem = in.get_string();
+  r.best_x = get_point(in);
+  r.best_f = in.get<double>();
+  r.evaluations = in.get<std::uint64_t>();
+  r.unique_evaluations = in.get<std::uint64_t>();
+  r.failed_evaluations = in.get<std::uint64_t>();
+  r.iterations = in.get<std::uint64_t>();
+  r.termination = in.get<Termination>();
+  r.message = in.get_string();
+  r.wall_time_s = in.get<double>();
+  r.seed = in.get<std::uint64_t>();
+  r.trace.resize(in.get<std::uint64_t>());
+  for (TraceEntry& e : r.trace) {
+    e.index = in.get<std::uint64_t>();
+    e.x = get_point(in);
+    e.f = in.get<double>();
+    e.best_f = in.get<double>();
+    e.elapsed_s = in.get<double>();
+    e.status = in.get<EvalStatus>();
+    e.cached = in.get<bool>();
+    e.error = in.get_string();
+  }
+  const std::string cbor = in.get_string();
+  if (!cbor.empty()) r.details = nlohmann::json::from_cbor(cbor.begin(), cbor.end());
+  return r;
+}
+
+}  // namespace tmdopt::optim

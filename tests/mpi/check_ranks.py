@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""tmdopt under mpirun gives the outputs of one process (issue 12, item 1).
+
+Runs one command of tmdopt as one process (no launcher) and under `mpirun --oversubscribe` with N processes
+for each N given, each into its own folder, then compares every output file with the one-process run's: JSON after
+dropping the timing and provenance fields (provenance, wall_time_s, elapsed_s, timing_s, started_at,
+finished_at), Markdown after dropping the "wall (s)" column and the study's wall-time sentence, everything
+else byte for byte. The same files must exist. It also checks that ranks > 0 write nothing: the N processes
+are launched MPMD-style, rank 0 in one working directory and ranks 1..N-1 in another with the same relative
+output path, which must stay empty; and that only rank 0 prints (optimize's summary appears once).
+
+Usage: check_ranks.py optimize|optimize_vbtmd|suite|study --tmdopt BIN --mpiexec MPIEXEC --ranks 2 3
+       check_ranks.py --not-built   (prints why the test is skipped, exits 77: CTest's SKIP_RETURN_CODE)
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+SKIP = 77
+VOLATILE = {"provenance", "wall_time_s", "elapsed_s", "timing_s", "started_at", "finished_at"}
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def strip(value):
+    if isinstance(value, dict):
+        return {k: strip(v) for k, v in value.items() if k not in VOLATILE}
+    if isinstance(value, list):
+        return [strip(v) for v in value]
+    return value
+
+
+def normal_markdown(text):
+    out = []
+    drop = None
+    for line in text.splitlines():
+        if line.startswith("|"):
+            cells = line.split("|")
+            if drop is None and "wall (s)" in [c.strip() for c in cells]:
+                drop = [c.strip() for c in cells].index("wall (s)")
+            if drop is not None and len(cells) > drop:
+                del cells[drop]
+            line = "|".join(cells)
+        else:
+            drop = None
+            line = re.sub(r"Wall time of the whole study: .*? on ", "Wall time of the whole study: … on ", line)
+        out.append(line)
+    return "\n".join(out)
+
+
+def files_under(root):
+    found = set()
+    for base, _, names in os.walk(root):
+        for n in names:
+            if n in (".tmdopt.lock", "manifest.json") or n.endswith(".png"):
+                continue
+            found.add(os.path.relpath(os.path.join(base, n), root))
+    return found
+
+
+def compare(one, other, label):
+    a, b = files_under(one), files_under(other)
+    problems = []
+    if a != b:
+        problems.append(f"{label}: files differ: only in 1 process {sorted(a - b)[:5]}, only in {label} "
+                        f"{sorted(b - a)[:5]}")
+    for rel in sorted(a & b):
+        pa, pb = os.path.join(one, rel), os.path.join(other, rel)
+        if rel.endswith(".json"):
+            with open(pa) as fa, open(pb) as fb:
+                same = strip(json.load(fa)) == strip(json.load(fb))
+        elif rel.endswith(".md"):
+            with open(pa) as fa, open(pb) as fb:
+                same = normal_markdown(fa.read()) == normal_markdown(fb.read())
+        else:
+            with open(pa, "rb") as fa, open(pb, "rb") as fb:
+                same = fa.read() == fb.read()
+        if not same:
+            problems.append(f"{label}: {rel} differs from the one-process run's")
+    return problems, len(a & b)
+
+
+def mini_case(work):
+    """The study test's miniature of the reference case: 2 trucks, 10 modes, dt 10 ms, short tail."""
+    with open(os.path.join(SOURCE, "configs", "cases", "hongqi.json")) as f:  # "//" comment lines allowed
+        c = json.loads("".join(line for line in f if not line.lstrip().startswith("//")))
+    c["traffic"]["motorcade"]["count"] = 2
+    c["solver"] = {"type": "fast", "num_modes": 10, "time_step_s": 0.01, "tail_s": 0.5}
+    path = os.path.join(work, "mini_case.json")
+    with open(path, "w") as f:
+        json.dump(c, f, indent=1)
+    return path
+
+
+def setup(kind, work):
+    """The command (arguments after the binary) writing into the folder 'OUT', relative to the cwd."""
+    if kind == "optimize":  # an analytic problem, a batch optimiser: each generation is one batch
+        return ["optimize", "--problem", "rosenbrock:dim=4", "--optimizer", "pagmo_pso_gen:population=7",
+                "--budget", "300", "--seed", "3", "--threads", "2", "--out", "OUT/result.json"]
+    if kind == "optimize_vbtmd":  # the flagship problem on the miniature case, batches of 5 random points
+        return ["optimize", "--problem", f"vbtmd:case={mini_case(work)},tmds=1", "--optimizer",
+                "random:batch_size=5", "--budget", "12", "--seed", "1", "--threads", "1", "--out",
+                "OUT/result.json"]
+    if kind == "suite":
+        campaign = {"name": "mpi_check", "optimizers": ["random:batch_size=4", "nlopt_bobyqa", "pagmo_pso_gen"],
+                    "problems": ["sphere:dim=2,instance=1", "branin:instance=1"], "repeats": 2,
+                    "suite": {"name": "bbob", "functions": "1,8,15", "dimensions": [2, 3], "instances": "1-2"},
+                    "budget": {"evaluations_per_dim": 60}, "target": {"relative_to_known": 1e-3},
+                    "export": ["coco"], "out": "OUT", "threads": 1}
+        path = os.path.join(work, "campaign.json")
+        with open(path, "w") as f:
+            json.dump(campaign, f)
+        return ["suite", path, "--threads", "2", "--no-plots"]
+    if kind == "study":
+        case = mini_case(work)
+        study = {
+            "case": case, "tmds": 3, "mu0": 0.03,
+            "speed_sweep": {"speeds_kmh": [40, 50, 60], "road_classes": ["C"], "seeds": [1],
+                            "design_class": "C", "envelope_points": 7},
+            "dh_method": {"mu": [0.005, 0.05], "alpha": [0.6, 1.4], "zeta": [0.0, 0.3], "mu_points": 3,
+                          "alpha_points": 3, "zeta_points": 3},
+            "box": {"mu": [0.003, 0.09], "alpha": [0.6, 1.4], "zeta": [0.0, 0.3]},
+            "surfaces": {"mu_values": [0.03], "points": [3, 3], "ps_spec": "ps:step=[0.1;0.1],eps=0.05"},
+            "comparison": {"budget": 12, "methods": [
+                {"label": "ergodic search", "spec": "grid:points=[2;2;2]", "figure": "fig17"},
+                {"label": "GA", "spec": "ga:population=4,generations=3", "seeds": [1, 2], "figure": "fig18"},
+                {"label": "PS", "spec": "ps:step=[0.1;0.1;0.1],eps=0.05", "start_mu": 0.03, "figure": "fig20a"},
+                {"label": "VAPS", "spec": "vaps:eta=[0.1;0.1;0.1],eps=0.05", "start_mu": 0.03,
+                 "figure": "fig20a"}],
+                "peers": [{"label": "nlopt_bobyqa", "spec": "nlopt_bobyqa", "start_mu": 0.03},
+                          {"label": "random", "spec": "random", "seeds": [1, 2]}]},
+            "independent": {"budget": 15, "methods": [
+                {"label": "PS 9", "spec": "ps:step=[0.1;0.1;0.1;0.1;0.1;0.1;0.1;0.1;0.1],eps=0.05",
+                 "start_mu": 0.03},
+                {"label": "random 9", "spec": "random", "seeds": [1, 2]}]}}
+        path = os.path.join(work, "study.json")
+        with open(path, "w") as f:
+            json.dump(study, f)
+        return ["study", "--config", path, "--out", "OUT", "--threads", "2", "--no-plots"]
+    raise SystemExit(f"check_ranks: unknown kind '{kind}'")
+
+
+def run(cmd, cwd):
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    p = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"check_ranks: {' '.join(cmd)} exited {p.returncode}\n{p.stdout[-2000:]}\n"
+                         f"{p.stderr[-3000:]}")
+    return p
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("kind", nargs="?")
+    ap.add_argument("--tmdopt")
+    ap.add_argument("--mpiexec")
+    ap.add_argument("--ranks", type=int, nargs="+", default=[2, 3])
+    ap.add_argument("--not-built", action="store_true")
+    a = ap.parse_args()
+    a.tmdopt = os.path.abspath(a.tmdopt) if a.tmdopt else a.tmdopt
+    if a.not_built:
+        print("SKIPPED: this build has no MPI component (apt-get install libopenmpi-dev openmpi-bin, then "
+              "reconfigure; CMake option TMDOPT_MPI)")
+        return SKIP
+    work = tempfile.mkdtemp(prefix=f"tmdopt_mpi_{a.kind}_")
+    try:
+        args = setup(a.kind, work)
+        problems = []
+        # One process, no launcher: the reference.
+        one = os.path.join(work, "np1")
+        os.makedirs(os.path.join(one, "OUT"))
+        p = run([a.tmdopt] + args, one)
+        # N ranks as an MPMD launch: rank 0 in a folder of its own, ranks 1..N-1 in another, with the same
+        # relative output paths, so that anything a rank > 0 wrote would show up in the second folder.
+        for n in a.ranks:
+            r0, rest = os.path.join(work, f"np{n}_rank0"), os.path.join(work, f"np{n}_others")
+            for d in (r0, rest):
+                os.makedirs(os.path.join(d, "OUT"))
+            p = run([a.mpiexec, "--oversubscribe", "-np", "1", "-wdir", r0, a.tmdopt] + args +
+                    [":", "-np", str(n - 1), "-wdir", rest, a.tmdopt] + args, work)
+            if a.kind.startswith("optimize") and p.stdout.count("wrote ") != 1:  # rank 0 alone prints
+                problems.append(f"np {n}: the summary was printed {p.stdout.count('wrote ')} times")
+            found, compared = compare(os.path.join(one, "OUT"), os.path.join(r0, "OUT"), f"np {n}")
+            problems += found
+            stray = sorted(files_under(rest) | set(os.listdir(os.path.join(rest, "OUT"))))
+            if stray:
+                problems.append(f"np {n}: ranks > 0 wrote files: {stray[:5]}")
+            print(f"np {n}: {compared} files compared with the one-process run's; ranks > 0 wrote "
+                  f"{len(stray)} files")
+        if problems:
+            print("\n".join(problems))
+            return 1
+        print(f"{a.kind}: identical outputs on 1, " + ", ".join(map(str, a.ranks)) + " ranks; ranks > 0 wrote "
+              "nothing")
+        return 0
+    finally:
+        if not os.environ.get("TMDOPT_KEEP_TEST_OUTPUT"):
+            shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,169 @@
+// optim/distributed_jobs.hpp on one process (the multi-rank path runs under mpirun in tests/mpi): Graham's
+// LPT assignment against hand-worked schedules, every job delivered exactly once, failures rethrown after
+// every other job ran; and the byte codecs (optim/result_codec.hpp, experiment/run_codec.hpp) round trips,
+// inf and NaN included, with a truncated message refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "experiment/run_codec.hpp"
+#include "optim/distributed_jobs.hpp"
+#include "optim/result_codec.hpp"
+
+namespace tmdopt::optim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(AssignJobs, EqualCostsGoRoundRobin) {
+  EXPECT_EQ(assign_jobs({1, 1, 1, 1, 1, 1, 1}, 3), (std::vector<unsigned>{0, 1, 2, 0, 1, 2, 0}));
+  EXPECT_EQ(assign_jobs({0, 0, 0, 0}, 2), (std::vector<unsigned>{0, 1, 0, 1}));  // zero costs still spread
+  EXPECT_EQ(assign_jobs({1, 1}, 4), (std::vector<unsigned>{0, 1}));  // more ranks than jobs: one each
+}
+
+TEST(AssignJobs, LongestFirstToTheLeastLoadedRank) {
+  // Costs 2, 7, 3, 5, 4 on 2 ranks. Order 7(1), 5(3), 4(4), 3(2), 2(0):
+  // 7 → r0 {7}; 5 → r1 {5}; 4 → r1 {9}; 3 → r0 {10}; 2 → r1 {11}. Makespan 11 (the best is 11: 21/2 rounded
+  // up).
+  EXPECT_EQ(assign_jobs({2, 7, 3, 5, 4}, 2), (std::vector<unsigned>{1, 0, 0, 1, 1}));
+  // One long job and many short ones on 3 ranks: the long one alone on rank 0.
+  EXPECT_EQ(assign_jobs({1, 1, 1, 1, 10, 1}, 3), (std::vector<unsigned>{1, 2, 1, 2, 0, 1}));
+}
+
+TEST(AssignJobs, RefusesBadCosts) {
+  EXPECT_THROW(assign_jobs({1, -1}, 2), std::invalid_argument);
+  EXPECT_THROW(assign_jobs({1, std::nan("")}, 2), std::invalid_argument);
+  EXPECT_THROW(assign_jobs({1, kInf}, 2), std::invalid_argument);
+  EXPECT_THROW(assign_jobs({1}, 0), std::invalid_argument);
+}
+
+TEST(RunJobs, DeliversEveryJobOnceOnOneProcess) {
+  for (unsigned threads : {1u, 3u}) {
+    DistributedJobs<int> jobs;
+    jobs.count = 50;
+    jobs.run = [](std::size_t k) { return static_cast<int>(k * k); };
+    jobs.encode = [](const int&) -> std::string {
+      throw std::logic_error("one process: nothing is encoded");
+    };
+    jobs.decode = [](const std::string&) -> int {
+      throw std::logic_error("one process: nothing is decoded");
+    };
+    std::vector<int> got(jobs.count, -1);
+    std::multiset<std::size_t> seen;
+    jobs.deliver = [&](std::size_t k, int&& v) {
+      got[k] = v;
+      seen.insert(k);
+    };
+    run_jobs(parallel::serial(), threads, jobs);
+    ASSERT_EQ(seen.size(), jobs.count);
+    for (std::size_t k = 0; k < jobs.count; ++k) {
+      EXPECT_EQ(seen.count(k), 1u);
+      EXPECT_EQ(got[k], static_cast<int>(k * k));
+    }
+  }
+}
+
+TEST(RunJobs, AFailedJobIsRethrownAfterTheOthersRan) {
+  DistributedJobs<int> jobs;
+  jobs.count = 10;
+  jobs.run = [](std::size_t k) -> int {
+    if (k == 3 || k == 7) throw std::out_of_range("job " + std::to_string(k) + " failed");
+    return 1;
+  };
+  jobs.encode = [](const int&) { return std::string(); };
+  jobs.decode = [](const std::string&) { return 0; };
+  int delivered = 0;
+  jobs.deliver = [&](std::size_t, int&&) { ++delivered; };
+  try {
+    run_jobs(parallel::serial(), 2, jobs);
+    FAIL() << "no exception";
+  } catch (const std::out_of_range& e) {     // the type survives on the rank that ran it
+    EXPECT_STREQ(e.what(), "job 3 failed");  // the lowest-numbered failure
+  }
+  EXPECT_EQ(delivered, 8);
+}
+
+Result sample_result() {
+  Result r;
+  r.optimizer = "random:batch_size=3";
+  r.problem = "sphere:dim=2";
+  r.best_x = {0.1, -0.2};
+  r.best_f = 0.05;
+  r.evaluations = 3;
+  r.unique_evaluations = 2;
+  r.failed_evaluations = 1;
+  r.iterations = 1;
+  r.termination = Termination::kMaxEvaluations;
+  r.message = "evaluation budget of 3 used up";
+  r.wall_time_s = 0.25;
+  r.seed = 42;
+  r.trace.push_back({0, {0.1, -0.2}, 0.05, 0.05, 0.001, EvalStatus::kOk, false, ""});
+  r.trace.push_back({1, {0.1, -0.2}, 0.05, 0.05, 0.002, EvalStatus::kOk, true, ""});
+  r.trace.push_back({2, {1e300, -0.0}, kInf, 0.05, 0.003, EvalStatus::kThrew, false, "boom"});
+  r.details = {{"restarts", {{{"f", 1.5}}}}};
+  return r;
+}
+
+TEST(ResultCodec, RoundTripIsExact) {
+  const Result r = sample_result();
+  parallel::ByteWriter w;
+  put_result(w, r);
+  parallel::ByteReader in(w.bytes());
+  const Result b = get_result(in);
+  EXPECT_TRUE(in.done());
+  EXPECT_EQ(to_json(b, true), to_json(r, true));
+  EXPECT_EQ(b.termination, r.termination);
+  EXPECT_TRUE(std::signbit(b.trace[2].x[1]));  // -0.0 kept bit for bit
+  // A truncated message is an error, not garbage.
+  const std::string cut = w.bytes().substr(0, w.bytes().size() - 5);
+  parallel::ByteReader short_in(cut);
+  EXPECT_THROW(get_result(short_in), std::runtime_error);
+}
+
+TEST(RunCodec, RoundTripIsExact) {
+  experiment::FinishedRun run;
+  run.summary.problem = "bbob:function=1,dim=2,instance=1";
+  run.summary.optimizer = "random";
+  run.summary.seed = 7;
+  run.summary.best_f = 79.48;
+  run.summary.evaluations = 200;
+  run.summary.unique_evaluations = 200;
+  run.summary.termination = "max_evaluations";
+  run.summary.wall_time_s = 0.01;
+  run.summary.target_f = std::numeric_limits<double>::quiet_NaN();
+  run.summary.evaluations_to_target = 17;
+  run.summary.file = "runs/a.json";
+  run.summary.trace_hash = 0xfeedbeefull;
+  run.history.optimizer = "random";
+  run.history.suite = "bbob";
+  run.history.function = "1";
+  run.history.function_id = 1;
+  run.history.dimension = 2;
+  run.history.instance = 1;
+  run.history.seed = 7;
+  run.history.f_opt = 79.48;
+  run.history.evaluations = 200;
+  run.history.budget = 200;
+  run.history.best_f = kInf;
+  run.history.steps = {{1, 90.0}, {5, 80.0}};
+  run.history.samples = {{1, 90.0, 90.0}, {2, kInf, 90.0}};
+  run.record = {{"best_f", 79.5}, {"trace", {{{"f", 1.0}}}}};
+  const experiment::FinishedRun b = experiment::decode_run(experiment::encode_run(run));
+  EXPECT_EQ(to_json(b.summary).dump(), to_json(run.summary).dump());
+  EXPECT_TRUE(std::isnan(b.summary.target_f));
+  EXPECT_EQ(b.summary.evaluations_to_target, run.summary.evaluations_to_target);
+  EXPECT_EQ(b.history.f_opt, run.history.f_opt);
+  EXPECT_EQ(b.history.best_f, kInf);
+  ASSERT_EQ(b.history.samples.size(), 2u);
+  EXPECT_EQ(b.history.samples[1].f, kInf);
+  EXPECT_EQ(b.history.steps[1].evaluation, 5u);
+  EXPECT_EQ(b.history.function_id, 1);
+  EXPECT_EQ(b.record, run.record);
+  EXPECT_THROW(experiment::decode_run(experiment::encode_run(run) + "x"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace tmdopt::optim
