@@ -220,8 +220,9 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     report.runs[k] = std::move(done.summary);
     report.histories[k] = std::move(done.history);
   };
-  optim::run_jobs(ranks, threads, work);
+  const optim::JobsTiming timing = optim::run_jobs(ranks, threads, work);
   if (!ranks.is_root()) return CampaignReport{};
+  if (ranks.size() > 1) log << "tmdopt suite: " << timing.describe(jobs.size(), threads) << "\n";
   if (!run_lines) progress.finish();
 
   // Listed problems: the per-cell statistics and the single-target ECDF of before.

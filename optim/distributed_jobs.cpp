@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace tmdopt::optim {
@@ -26,6 +27,27 @@ std::vector<unsigned> assign_jobs(const std::vector<double>& cost, unsigned rank
     ++load[r].second;
   }
   return owner;
+}
+
+double JobsTiming::imbalance() const {
+  if (busy_s.empty()) return 0.0;
+  const double most = *std::max_element(busy_s.begin(), busy_s.end());
+  const double mean = std::accumulate(busy_s.begin(), busy_s.end(), 0.0) / static_cast<double>(busy_s.size());
+  return most > 0.0 ? (most - mean) / most : 0.0;
+}
+
+std::string JobsTiming::describe(std::size_t jobs, unsigned threads) const {
+  auto number = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return std::string(buf);
+  };
+  std::string busy;
+  for (double b : busy_s) busy += (busy.empty() ? "" : ", ") + number(b);
+  return std::to_string(jobs) + " jobs on " + std::to_string(busy_s.size()) + " rank(s) x " +
+         std::to_string(threads) + " thread(s): busy " + busy + " s (imbalance " +
+         number(100.0 * imbalance()) + " %), gather " + number(gather_s) + " s, deliver " +
+         number(deliver_s) + " s";
 }
 
 }  // namespace tmdopt::optim

@@ -10,12 +10,15 @@
 //      mutex, so one at a time, from its worker threads), then the other ranks' after one gather
 //      (decoded, in job order, from the calling thread). This is the gather point: whatever must see every
 //      finished job on rank 0 (outputs, a journal) hangs on `deliver`. Other ranks deliver nothing.
-//   4. A job that throws does not stop the others; when all are done (and gathered), rank 0 rethrows the
+//   4. The returned JobsTiming says how long each rank computed, how long rank 0 waited in the gather and
+//      how long it took to deliver the others' results: the imbalance and rank-0 I/O that limit scaling.
+//   5. A job that throws does not stop the others; when all are done (and gathered), rank 0 rethrows the
 //      failure of the lowest-numbered failed job (another rank's as std::runtime_error with its message),
 //      and every other rank its own first failure, if any.
 // Each job must compute the same result wherever it runs (its own seed, its own harness): then the results,
 // and everything made from them, are the same for any number of ranks and threads.
 
+#include <chrono>
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -46,8 +49,26 @@ struct DistributedJobs {
   std::function<void(std::size_t, T&&)> deliver;  ///< rank 0: job k's result
 };
 
+/// Where the time of run_jobs went (rank 0's view; on other ranks busy_s holds only their own).
+struct JobsTiming {
+  std::vector<double> busy_s;  ///< per rank: from the start of its share to its last job's end
+  double gather_s = 0.0;       ///< rank 0: waiting for and receiving the other ranks' results
+  double deliver_s = 0.0;      ///< rank 0: decoding and delivering them (outputs written in deliver)
+  /// (max busy − mean busy) / max busy: the fraction of the slowest rank's time the others sat idle.
+  double imbalance() const;
+  /// "12 jobs on 3 ranks x 2 threads: busy 1.2, 1.1, 1.3 s (imbalance 5 %), gather 0.01 s, deliver 0.02 s"
+  std::string describe(std::size_t jobs, unsigned threads) const;
+};
+
 template <class T>
-void run_jobs(const parallel::Communicator& comm, unsigned threads, const DistributedJobs<T>& jobs) {
+JobsTiming run_jobs(const parallel::Communicator& comm, unsigned threads, const DistributedJobs<T>& jobs) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  JobsTiming timing;
+  timing.busy_s.assign(comm.size(), 0.0);
+  const auto started = Clock::now();
   const std::size_t n = jobs.count;
   const std::vector<unsigned> owner =
       assign_jobs(jobs.cost.empty() ? std::vector<double>(n, 1.0) : jobs.cost, comm.size());
@@ -71,6 +92,7 @@ void run_jobs(const parallel::Communicator& comm, unsigned threads, const Distri
       failed[i] = std::current_exception();
     }
   });
+  timing.busy_s[comm.rank()] = seconds_since(started);
   auto first_failure = [&]() -> std::pair<std::size_t, std::exception_ptr> {
     for (std::size_t i = 0; i < mine.size(); ++i)
       if (failed[i]) return {mine[i], failed[i]};
@@ -81,6 +103,7 @@ void run_jobs(const parallel::Communicator& comm, unsigned threads, const Distri
     // One message per rank: for each of its jobs, the job number, whether it failed, and the result's
     // bytes (or the failure's text).
     parallel::ByteWriter w;
+    w.put(timing.busy_s[comm.rank()]);
     if (!root)
       for (std::size_t i = 0; i < mine.size(); ++i) {
         w.put<std::uint64_t>(mine[i]);
@@ -96,12 +119,16 @@ void run_jobs(const parallel::Communicator& comm, unsigned threads, const Distri
         w.put_string(failed[i] ? text : encoded[i]);
         encoded[i].clear();
       }
+    const auto gather_start = Clock::now();
     const std::vector<std::string> parts = comm.gather(w.take());
+    timing.gather_s = seconds_since(gather_start);
+    const auto deliver_start = Clock::now();
     if (root) {
       std::vector<std::string> remote(n);
       std::vector<char> remote_failed(n, 0), present(n, 0);
       for (std::size_t r = 1; r < parts.size(); ++r) {
         parallel::ByteReader in(parts[r]);
+        timing.busy_s[r] = in.get<double>();
         while (!in.done()) {
           const auto k = in.get<std::uint64_t>();
           if (k >= n || owner[k] != r)
@@ -129,9 +156,11 @@ void run_jobs(const parallel::Communicator& comm, unsigned threads, const Distri
             jobs.deliver(k, jobs.decode(remote[k]));
             std::string().swap(remote[k]);
           }
+      timing.deliver_s = seconds_since(deliver_start);
     }
   }
   if (fail) std::rethrow_exception(fail);
+  return timing;
 }
 
 }  // namespace tmdopt::optim

@@ -281,7 +281,10 @@ std::vector<double> Harness::evaluate(const std::vector<Point>& xs) {
   for (std::size_t i = 0; i < xs.size(); ++i) check_point(xs[i], i);
   std::vector<double> fs;
   fs.reserve(xs.size());
-  if (distributed() || (pool_ && xs.size() > 1))
+  // Distributed, a batch of one is computed by every rank alike (no message: a deterministic problem
+  // gives every rank the same outcome) unless a wall-time limit makes the clock part of the outcome.
+  const bool spread = distributed() && (xs.size() > 1 || std::isfinite(options_.budget.max_wall_time_s));
+  if (spread || (!distributed() && pool_ && xs.size() > 1))
     evaluate_parallel(xs, fs);
   else
     evaluate_sequential(xs, fs);
@@ -301,7 +304,8 @@ double Harness::trace_clock_s() {
 
 double Harness::evaluate(const Point& x) {
   if (budget_stop_) throw BudgetExhausted(*budget_stop_, budget_message_);
-  if (distributed()) return evaluate(std::vector<Point>{x}).front();  // one rank computes, all record
+  if (distributed() && std::isfinite(options_.budget.max_wall_time_s))
+    return evaluate(std::vector<Point>{x}).front();  // rank 0 computes and decides, all record
   check_point(x, 0);
   // With a wall-time limit the clock is read before the evaluation (the check) and after it (the trace's
   // time); without one, only for the trace, and grouped while evaluations are fast (trace_clock_s).

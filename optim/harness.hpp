@@ -43,9 +43,11 @@ struct HarnessOptions {
   /// With more than one rank, every rank runs the same optimiser with the same seed on its own harness;
   /// each batch's points to compute are split into one contiguous block per rank (each block on the
   /// rank's `threads`), and every rank receives every outcome (all_gather), so all harnesses record the
-  /// same values in batch order and every optimiser asks the same next batch. Single-point evaluations
-  /// are batches of one (computed by rank 0, received by the others). Wall-time decisions are rank 0's
-  /// clock, broadcast. Values, trace and counts equal a one-process run's (elapsed times aside).
+  /// same values in batch order and every optimiser asks the same next batch. A single point (or a batch
+  /// of one) is computed by every rank alike, without a message (the problem is deterministic), so that
+  /// one-point optimisers lose nothing to MPI; with a wall-time limit it is computed by rank 0 and sent,
+  /// and every wall-time decision is rank 0's clock, broadcast, so that no rank stops where another goes
+  /// on. Values, trace and counts equal a one-process run's (elapsed times aside).
   const parallel::Communicator* ranks = nullptr;
   /// Called after each batch with the harness, for progress display. May be empty.
   std::function<void(const class Harness&)> on_progress;

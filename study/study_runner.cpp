@@ -188,8 +188,10 @@ void section_speed_sweep(Context& ctx) {
     points[i].static_peak_m = p.static_peak_m;
     ctx.progress.add(1);
   };
-  optim::run_jobs(ctx.ranks, ctx.options.threads, work);
+  const optim::JobsTiming timing = optim::run_jobs(ctx.ranks, ctx.options.threads, work);
   if (!ctx.root()) return;
+  if (ctx.ranks.size() > 1)
+    ctx.log << "tmdopt study: speed sweep: " << timing.describe(points.size(), ctx.options.threads) << "\n";
 
   // IM = R_dyn / R_sta − 1 (paper Eq 12), R_sta the static peak at the same speed's traffic (quasi-static
   // passage: independent of speed), averaged over seeds.
@@ -568,8 +570,10 @@ std::vector<MethodGroup> run_methods(Context& ctx, const std::vector<MethodConfi
     return run;
   };
   work.deliver = [&](std::size_t i, MethodRun&& run) { done[i] = std::move(run); };
-  optim::run_jobs(ctx.ranks, workers, work);
+  const optim::JobsTiming timing = optim::run_jobs(ctx.ranks, workers, work);
   if (!ctx.root()) return groups;
+  if (ctx.ranks.size() > 1)
+    ctx.log << "tmdopt study: table runs: " << timing.describe(jobs.size(), workers) << "\n";
   for (std::size_t i = 0; i < jobs.size(); ++i) groups[jobs[i].group].runs.push_back(std::move(*done[i]));
   return groups;
 }

@@ -10,6 +10,7 @@ are launched MPMD-style, rank 0 in one working directory and ranks 1..N-1 in ano
 output path, which must stay empty; and that only rank 0 prints (optimize's summary appears once).
 
 Usage: check_ranks.py optimize|optimize_vbtmd|suite|study --tmdopt BIN --mpiexec MPIEXEC --ranks 2 3
+       check_ranks.py --compare DIR_ONE DIR_OTHER   (only the comparison)
        check_ranks.py --not-built   (prints why the test is skipped, exits 77: CTest's SKIP_RETURN_CODE)
 """
 import argparse
@@ -161,7 +162,13 @@ def main():
     ap.add_argument("--mpiexec")
     ap.add_argument("--ranks", type=int, nargs="+", default=[2, 3])
     ap.add_argument("--not-built", action="store_true")
+    ap.add_argument("--compare", nargs=2, metavar=("ONE", "OTHER"),
+                    help="only compare two output folders (e.g. .ci/run's quick study on 1 and 2 ranks)")
     a = ap.parse_args()
+    if a.compare:
+        found, compared = compare(a.compare[0], a.compare[1], a.compare[1])
+        print("\n".join(found) if found else f"{compared} files identical (timing and provenance aside)")
+        return 1 if found else 0
     a.tmdopt = os.path.abspath(a.tmdopt) if a.tmdopt else a.tmdopt
     if a.not_built:
         print("SKIPPED: this build has no MPI component (apt-get install libopenmpi-dev openmpi-bin, then "
