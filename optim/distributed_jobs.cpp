@@ -2,10 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numeric>
 
 namespace tmdopt::optim {
+
+namespace {
+/// SplitMix64's output function (Steele, Lea & Flood, OOPSLA 2014): a fixed bijection of 64-bit integers.
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+}  // namespace
 
 std::vector<unsigned> assign_jobs(const std::vector<double>& cost, unsigned ranks) {
   if (ranks == 0) throw std::invalid_argument("assign_jobs: 0 ranks");
@@ -13,10 +24,17 @@ std::vector<unsigned> assign_jobs(const std::vector<double>& cost, unsigned rank
     if (!(cost[k] >= 0.0) || !std::isfinite(cost[k]))
       throw std::invalid_argument("assign_jobs: cost of job " + std::to_string(k) +
                                   " must be finite and >= 0");
+  // Equal costs are taken in a fixed scrambled order, not by index: a campaign lists its runs problem by
+  // problem with the optimisers in turn, and with a rank count that divides the optimiser count an index
+  // order gives each rank the same optimisers throughout (measured: 6 optimisers on 2 ranks, one rank
+  // busy 2.4 times as long as the other).
   std::vector<std::size_t> order(cost.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::vector<std::uint64_t> scramble(cost.size());
+  for (std::size_t k = 0; k < cost.size(); ++k) scramble[k] = splitmix64(k);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return cost[a] != cost[b] ? cost[a] > cost[b] : scramble[a] < scramble[b];
+  });
   // (assigned cost, assigned jobs) per rank: zero-cost jobs still spread one per rank in turn.
   std::vector<std::pair<double, std::size_t>> load(ranks, {0.0, 0});
   std::vector<unsigned> owner(cost.size(), 0);

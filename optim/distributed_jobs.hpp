@@ -3,8 +3,8 @@
 // study's simulations) are spread over the ranks of an MPI job (parallel/communicator.hpp) and over the
 // threads of each rank, and where their results come back to rank 0.
 //
-//   1. assign_jobs() gives each job a rank (longest first to the least-loaded rank; equal costs: job k to
-//      rank k mod ranks). The assignment depends only on the costs and the number of ranks.
+//   1. assign_jobs() gives each job a rank (longest first to the least-loaded rank; equal costs spread in
+//      a fixed scrambled order). The assignment depends only on the costs and the number of ranks.
 //   2. Every rank runs its jobs on `threads` threads (optim::parallel_for).
 //   3. Rank 0 receives every result through `deliver(k, result)`: its own as each finishes (called under a
 //      mutex, so one at a time, from its worker threads), then the other ranks' after one gather
@@ -33,10 +33,12 @@
 
 namespace tmdopt::optim {
 
-/// The rank of each of cost.size() jobs: jobs by decreasing cost (ties: lower index first), each to the
-/// rank with the least assigned cost so far (ties: fewer jobs, then lower rank) — Graham's LPT rule, whose
-/// longest rank is within 4/3 of the best possible (Graham, SIAM J. Appl. Math. 17(2), 1969). Costs must be
-/// >= 0 and finite (std::invalid_argument otherwise).
+/// The rank of each of cost.size() jobs: jobs by decreasing cost (ties in a fixed scrambled order of their
+/// indices, so that no period of the job list lines up with the ranks), each to the rank with the least
+/// assigned cost so far (ties: fewer jobs, then lower rank) — Graham's LPT rule, whose longest rank is
+/// within 4/3 of the best possible for exact costs (Graham, SIAM J. Appl. Math. 17(2), 1969). Equal costs
+/// give every rank floor(n / ranks) or ceil(n / ranks) jobs. Costs must be >= 0 and finite
+/// (std::invalid_argument otherwise).
 std::vector<unsigned> assign_jobs(const std::vector<double>& cost, unsigned ranks);
 
 template <class T>

@@ -6,7 +6,7 @@ For each (ranks, threads) it times, as wall time of the whole command:
   - one study: tmdopt study --quick --no-plots (its study.json gives each section's time: the tables are
     "methods", "peers" and "independent");
   - a bbob-sized campaign: tmdopt suite bench_mpi_bbob --no-plots (configs/campaigns/bench_mpi_bbob.json:
-    6 optimisers x bbob f1-24 x D 2, 5, 10 x 5 instances = 2160 runs at 100 D evaluations);
+    6 optimisers x bbob f1-24 x D 2, 3, 5, 10, 20 x 5 instances = 3600 runs at 100 D evaluations);
 and keeps rank 0's distribution lines (busy time per rank, imbalance, gather and deliver times).
 Usage: nice -n 10 scripts/bench_mpi.py [--configs 1x1,1x2,2x1,3x1] [--what study,suite] [--out FILE]
 """

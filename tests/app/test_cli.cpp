@@ -2,6 +2,7 @@
 // ends with "tmdopt: error: <what>" on stderr and exit code 2, the message naming the option or the field
 // path; --help prints the help on stdout and exits 0. (The binary's path comes from CMake: TMDOPT_CLI_PATH.)
 #include "app/cli_runner.hpp"
+#include "parallel/session.hpp"
 
 namespace tmdopt::app {
 namespace {
@@ -17,6 +18,15 @@ TEST(Cli, HelpPrintsTheUsageAndExitsZero) {
   EXPECT_EQ(sub.err, "") << describe({"optimize", "--help"}, sub);
   for (const char* option : {"--problem", "--optimizer", "--budget", "--out"})
     EXPECT_NE(sub.out.find(option), std::string::npos) << option << " missing from\n" << sub.out;
+}
+
+TEST(Cli, HelpSaysHowToRunOnSeveralProcessesOrHowToGetMpi) {
+  const CliRun top = run_tmdopt({"--help"});
+  EXPECT_EQ(top.exit_code, 0) << describe({"--help"}, top);
+  const char* expected = parallel::mpi_built()
+                             ? "mpirun -np N tmdopt suite|study|optimize"
+                             : "not in this build. Install Open MPI (apt-get install libopenmpi-dev";
+  EXPECT_NE(top.out.find(expected), std::string::npos) << top.out;
 }
 
 TEST(Cli, AnUnknownFlagIsNamedAndExitsTwo) {

@@ -18,19 +18,43 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-TEST(AssignJobs, EqualCostsGoRoundRobin) {
-  EXPECT_EQ(assign_jobs({1, 1, 1, 1, 1, 1, 1}, 3), (std::vector<unsigned>{0, 1, 2, 0, 1, 2, 0}));
-  EXPECT_EQ(assign_jobs({0, 0, 0, 0}, 2), (std::vector<unsigned>{0, 1, 0, 1}));  // zero costs still spread
-  EXPECT_EQ(assign_jobs({1, 1}, 4), (std::vector<unsigned>{0, 1}));  // more ranks than jobs: one each
+std::vector<std::size_t> jobs_per_rank(const std::vector<unsigned>& owner, unsigned ranks) {
+  std::vector<std::size_t> n(ranks, 0);
+  for (unsigned r : owner) ++n.at(r);
+  return n;
+}
+
+TEST(AssignJobs, EqualCostsSpreadEvenly) {
+  EXPECT_EQ(jobs_per_rank(assign_jobs(std::vector<double>(7, 1.0), 3), 3),
+            (std::vector<std::size_t>{3, 2, 2}));
+  EXPECT_EQ(jobs_per_rank(assign_jobs(std::vector<double>(4, 0.0), 2), 2), (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(jobs_per_rank(assign_jobs({1, 1}, 4), 4), (std::vector<std::size_t>{1, 1, 0, 0}));  // more ranks
+  EXPECT_EQ(assign_jobs({5, 5, 5}, 1), (std::vector<unsigned>{0, 0, 0}));
+}
+
+TEST(AssignJobs, NoPeriodOfTheJobListLinesUpWithTheRanks) {
+  // 6 optimisers in turn over 100 problems, equal costs, 2 and 3 ranks: every rank gets a share of every
+  // optimiser (an index order would give rank 0 only optimisers 0, 2, 4 on 2 ranks).
+  for (unsigned ranks : {2u, 3u}) {
+    const std::vector<unsigned> owner = assign_jobs(std::vector<double>(600, 1.0), ranks);
+    for (std::size_t o = 0; o < 6; ++o)
+      for (unsigned r = 0; r < ranks; ++r) {
+        std::size_t n = 0;
+        for (std::size_t p = 0; p < 100; ++p) n += owner[p * 6 + o] == r;
+        EXPECT_GT(n, 100 / ranks / 2) << "optimiser " << o << " on rank " << r << " of " << ranks;
+        EXPECT_LT(n, 100 / ranks * 3 / 2) << "optimiser " << o << " on rank " << r << " of " << ranks;
+      }
+  }
 }
 
 TEST(AssignJobs, LongestFirstToTheLeastLoadedRank) {
   // Costs 2, 7, 3, 5, 4 on 2 ranks. Order 7(1), 5(3), 4(4), 3(2), 2(0):
-  // 7 → r0 {7}; 5 → r1 {5}; 4 → r1 {9}; 3 → r0 {10}; 2 → r1 {11}. Makespan 11 (the best is 11: 21/2 rounded
-  // up).
+  // 7 → r0 {7}; 5 → r1 {5}; 4 → r1 {9}; 3 → r0 {10}; 2 → r1 {11}. Makespan 11 (the best: 21/2 rounded up).
   EXPECT_EQ(assign_jobs({2, 7, 3, 5, 4}, 2), (std::vector<unsigned>{1, 0, 0, 1, 1}));
-  // One long job and many short ones on 3 ranks: the long one alone on rank 0.
-  EXPECT_EQ(assign_jobs({1, 1, 1, 1, 10, 1}, 3), (std::vector<unsigned>{1, 2, 1, 2, 0, 1}));
+  // One long job and five short ones on 3 ranks: the long one alone on rank 0, the others 3 and 2.
+  const std::vector<unsigned> owner = assign_jobs({1, 1, 1, 1, 10, 1}, 3);
+  EXPECT_EQ(owner[4], 0u);
+  EXPECT_EQ(jobs_per_rank(owner, 3), (std::vector<std::size_t>{1, 3, 2}));
 }
 
 TEST(AssignJobs, RefusesBadCosts) {
