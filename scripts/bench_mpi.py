@@ -76,7 +76,7 @@ def main():
     meta = {"host": os.uname().nodename, "cores": os.cpu_count(), "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             "note": "shared machine: other engineers' builds and tests ran at the same time (load average "
                     + " ".join(f"{x:.1f}" for x in os.getloadavg()) + " at the end); run under nice -n 10"}
-    with open(a.out, "w") as f:
+    with open(a.out, "w") as f:  # results/bench/mpi_scaling.json keeps them as study_rows and suite_rows
         json.dump({"meta": meta, "rows": rows}, f, indent=1)
     print(f"wrote {a.out}")
 

@@ -90,10 +90,11 @@ def campaign_projection():
     path = os.path.join(ROOT, "results", "bench", "mpi_scaling.json")
     if not os.path.exists(path):
         return None
-    rows = load("results/bench/mpi_scaling.json")["rows"]
+    rows = load("results/bench/mpi_scaling.json")["suite_rows"]
     out = []
     for r in rows:
-        if "suite" not in r or not r["suite"]["distribution"]:
+        r = {"ranks": r["ranks"], "threads": r["threads"], "startup_s": r["startup_s"], "suite": r}
+        if not r["suite"]["distribution"]:
             continue
         line = r["suite"]["distribution"][0]
         busy = [float(x) for x in re.search(r"busy ([0-9., e+-]+) s", line).group(1).split(",")]
