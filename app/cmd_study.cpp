@@ -4,6 +4,7 @@
 // --quick is --config quick. Progress goes to stderr; results into DIR (default results/study, or
 // build/study_quick with --quick: the coarse study never lands on the committed full one).
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "app/commands.hpp"
@@ -12,6 +13,7 @@
 #include "optim/parse_values.hpp"
 #include "optim/signal_cleanup.hpp"
 #include "optim/types.hpp"
+#include "parallel/session.hpp"
 #include "study/study_runner.hpp"
 
 namespace tmdopt::app {
@@ -47,7 +49,23 @@ void run_study_command(const StudyArgs& a) {
   const study::StudyConfig config = study::load_study_config(config_name);
   std::cerr << "tmdopt study: config '" << config_name << "', output " << o.out_dir << ", " << o.threads
             << " thread(s)\n";
-  // One run, one configuration per folder (optim/output_dir.hpp); threads do not change the results.
+  // One run, one configuration per folder (optim/output_dir.hpp); threads and ranks do not change the
+  // results. Under mpirun rank 0 alone owns the folder and writes. The journal (--resume) is kept by one
+  // process only: with several ranks the runs are computed elsewhere than where they would be journaled.
+  const parallel::Communicator& ranks = parallel::world();
+  o.ranks = &ranks;
+  if (ranks.size() > 1) {
+    if (a.resume)
+      throw optim::InvalidOption("--resume needs one process: the journal is not kept under mpirun (got " +
+                                 std::to_string(ranks.size()) +
+                                 " processes); resume with `tmdopt study ... --resume`");
+    std::optional<optim::OutputDir> out_dir;
+    if (ranks.is_root())
+      out_dir.emplace(optim::OutputDir::claim(o.out_dir, "study", config.to_json(), a.overwrite));
+    study::run_study(config, o, std::cerr);
+    if (out_dir) out_dir->finish();
+    return;
+  }
   journal::JournaledFolder folder =
       journal::open_journaled_folder(o.out_dir, "study", config.to_json(), a.resume, a.overwrite, std::cerr);
   o.journal = folder.journal.get();
@@ -67,7 +85,8 @@ void add_study_command(CLI::App& app) {
   cmd->add_flag("--quick", args->quick, "coarse grids and small budgets (configs/studies/quick.json)");
   cmd->add_option("--out", args->out,
                   "output directory (default: results/study; with --quick build/study_quick)");
-  cmd->add_option("--threads", args->threads, "threads for parallel batches (default: all cores)");
+  cmd->add_option("--threads", args->threads,
+                  "threads for parallel batches (default: all cores; under mpirun, per process)");
   cmd->add_flag("--no-plots", args->no_plots, "skip scripts/plot_study.py");
   cmd->add_flag("--overwrite", args->overwrite,
                 "write into a folder that holds the results of a different study configuration");

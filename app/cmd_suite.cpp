@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "experiment/campaign_runner.hpp"
@@ -17,6 +18,7 @@
 #include "optim/output_dir.hpp"
 #include "optim/parse_values.hpp"
 #include "optim/signal_cleanup.hpp"
+#include "parallel/session.hpp"
 #include "problems/builtin_problems.hpp"
 #include "vbtmd/config_reader.hpp"
 
@@ -79,14 +81,30 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
             << " evaluations"
             << (campaign.has_target ? ", target " + campaign.target.describe() : std::string())
             << ", COCO's 51 targets, " << (threads > 0 ? threads : campaign.threads) << " threads\n";
-  journal::JournaledFolder folder =
-      journal::open_journaled_folder(campaign.out, "suite", campaign.to_json(), resume, overwrite, std::cerr);
-  optim::OutputDir& out_dir = folder.dir;
-  if (out_dir.previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
-  optim::enable_graceful_stop(optim::kGraceS);  // SIGINT/SIGTERM: finish the evaluations in flight, then stop
+  // Under mpirun: whole runs spread over the ranks; rank 0 alone owns the folder and writes (the others
+  // return from run_campaign with nothing to write). The journal (--resume) is kept by one process only:
+  // with several ranks the runs are computed elsewhere than where they would be journaled.
+  const parallel::Communicator& ranks = parallel::world();
+  if (ranks.size() > 1 && resume)
+    throw optim::InvalidOption("--resume needs one process: the journal is not kept under mpirun (got " +
+                               std::to_string(ranks.size()) +
+                               " processes); resume with `tmdopt suite ... --resume`");
+  std::optional<journal::JournaledFolder> folder;
+  std::optional<optim::OutputDir> out_dir;
+  if (ranks.size() == 1) {
+    folder.emplace(journal::open_journaled_folder(campaign.out, "suite", campaign.to_json(), resume,
+                                                  overwrite, std::cerr));
+    if (folder->dir.previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
+    optim::enable_graceful_stop(
+        optim::kGraceS);  // SIGINT/SIGTERM: finish the evaluations in flight, then stop
+  } else if (ranks.is_root()) {
+    out_dir.emplace(optim::OutputDir::claim(campaign.out, "suite", campaign.to_json(), overwrite));
+    if (out_dir->previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
+  }
   const experiment::CampaignReport report =
       experiment::run_campaign(campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr,
-                               threads, folder.journal.get());
+                               threads, folder ? folder->journal.get() : nullptr, ranks);
+  if (!ranks.is_root()) return;
   std::ifstream md(report.comparison_path);
   std::cout << md.rdbuf() << "\n";
   std::cout << "wrote " << report.runs.size() << " runs: " << report.summary_path << ", "
@@ -95,7 +113,12 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
     std::cout << ", " << report.ecdf_json_path << ", " << report.ecdf_csv_path;
   if (!report.exported.empty()) std::cout << ", " << report.exported.size() << " exported files";
   std::cout << "\n";
-  folder.finish({{"runs", report.runs.size()}, {"failed_evaluations", failed_evaluations(report.runs)}});
+  const nlohmann::json finished = {{"runs", report.runs.size()},
+                                   {"failed_evaluations", failed_evaluations(report.runs)}};
+  if (folder)
+    folder->finish(finished);
+  else
+    out_dir->finish(finished);
   if (!plots) return;
   if (!report.ecdf_json_path.empty())
     plot("plot_ecdf.py", report.ecdf_json_path,
@@ -111,7 +134,9 @@ void add_suite_command(CLI::App& app) {
   auto threads = std::make_shared<std::string>();
   cmd->add_option("campaign", *file, "campaign JSON file, or the name of one in configs/campaigns/")
       ->required();
-  cmd->add_option("--threads", *threads, "runs executed in parallel (overrides the campaign's \"threads\")");
+  cmd->add_option(
+      "--threads", *threads,
+      "runs executed in parallel (overrides the campaign's \"threads\"; under mpirun, per process)");
   auto overwrite = std::make_shared<bool>(false);
   cmd->add_flag("--overwrite", *overwrite,
                 "replace the results of a different campaign in the output folder (its runs/ files go)");

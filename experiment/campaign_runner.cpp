@@ -13,9 +13,10 @@
 
 #include "experiment/coco_export.hpp"
 #include "experiment/ioh_export.hpp"
+#include "experiment/run_codec.hpp"
 #include "journal/result_codec.hpp"
+#include "optim/distributed_jobs.hpp"
 #include "optim/json_io.hpp"
-#include "optim/parallel_for.hpp"
 #include "optim/progress.hpp"
 #include "optim/run_request.hpp"
 #include "provenance/provenance.hpp"
@@ -64,7 +65,11 @@ std::string optimizer_folder(const std::string& spec) {
 
 CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<optim::Problem>& problems,
                             const optim::Registry<optim::Optimizer>& optimizers, std::ostream& log,
-                            unsigned threads_override, journal::Journal* journal) {
+                            unsigned threads_override, journal::Journal* journal,
+                            const parallel::Communicator& ranks) {
+  if (journal != nullptr && ranks.size() > 1)
+    throw optim::InvalidOption("a campaign's journal is kept by one process; got " +
+                               std::to_string(ranks.size()) + " ranks");
   // Everything that can be wrong is found before the first run.
   std::vector<PreparedProblem> prepared;
   for (auto& meta : campaign.expand()) {
@@ -90,7 +95,8 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
   }
   for (const auto& spec : campaign.optimizers) optimizers.create(spec);
   const fs::path out(campaign.out);
-  optim::ensure_writable_directory(campaign.run_files ? (out / "runs").string() : out.string());
+  if (ranks.is_root())
+    optim::ensure_writable_directory(campaign.run_files ? (out / "runs").string() : out.string());
 
   std::vector<Job> jobs;
   std::set<std::string> files;
@@ -119,7 +125,21 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
   CampaignReport report;
   report.runs.resize(jobs.size());
   report.histories.resize(jobs.size());
-  optim::parallel_for(jobs.size(), threads, [&](std::size_t k) {
+  // With a journal (one process): each run's log, held from its run to its delivery.
+  std::vector<std::unique_ptr<journal::RunLog>> run_logs(jobs.size());
+  std::vector<std::string> encoded_results(jobs.size());
+  optim::DistributedJobs<FinishedRun> work;
+  work.count = jobs.size();
+  // Expected cost of a run: its evaluation budget times the dimension (a bbob evaluation and most
+  // optimisers' work per evaluation grow with D); runs that stop at a target end sooner.
+  for (const Job& job : jobs) {
+    const std::size_t d = prepared[job.problem].dimension;
+    work.cost.push_back(static_cast<double>(campaign.budget_for(d)) *
+                        static_cast<double>(std::max<std::size_t>(d, 1)));
+  }
+  work.encode = encode_run;
+  work.decode = decode_run;
+  work.run = [&](std::size_t k) {
     const Job& job = jobs[k];
     const PreparedProblem& p = prepared[job.problem];
     const std::string& ospec = campaign.optimizers[job.optimizer];
@@ -159,7 +179,8 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     }
     const optim::Result& r = outcome.result;
 
-    optim::RunSummary& s = report.runs[k];
+    FinishedRun done;
+    optim::RunSummary& s = done.summary;
     s.problem = req.problem;
     s.optimizer = ospec;
     s.seed = job.seed;
@@ -175,7 +196,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     s.file = job.file;
     s.trace_hash = optim::trace_fingerprint(r.trace);
 
-    RunHistory& h = report.histories[k];
+    RunHistory& h = done.history;
     h.optimizer = ospec;
     h.suite = p.meta.suite;
     h.function = p.meta.function;
@@ -194,9 +215,27 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
       outcome.record["target_f"] = optim::json_number(s.target_f);
       outcome.record["evaluations_to_target"] =
           s.evaluations_to_target ? nlohmann::json(*s.evaluations_to_target) : nlohmann::json(nullptr);
-      optim::write_json_atomic((out / s.file).string(), outcome.record);
+      done.record = std::move(outcome.record);
     }
-    if (run_log) journal->finish_run(*run_log, journal::encode_result(r), /*keep_evaluations=*/false);
+    if (run_log) {  // journaled once its run file is written (deliver, below): the run's result, exactly
+      run_logs[k] = std::move(run_log);
+      encoded_results[k] = journal::encode_result(r);
+    }
+    return done;
+  };
+  // Rank 0, one finished run at a time (its own as they end, the other ranks' after the gather): the
+  // run's file (not for a run restored from the journal: its file is there), its journal entry, its line
+  // or the progress display, and its slot in the report.
+  work.deliver = [&](std::size_t k, FinishedRun&& done) {
+    const PreparedProblem& p = prepared[jobs[k].problem];
+    const optim::RunSummary& s = done.summary;
+    if (campaign.run_files && !done.record.is_null())
+      optim::write_json_atomic((out / s.file).string(), done.record);
+    if (run_logs[k]) {
+      journal->finish_run(*run_logs[k], encoded_results[k], /*keep_evaluations=*/false);
+      run_logs[k].reset();
+      encoded_results[k].clear();
+    }
     if (run_lines) {
       std::lock_guard<std::mutex> lock(log_mutex);
       ++finished;
@@ -211,7 +250,12 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     } else {
       progress.add(1, std::numeric_limits<double>::quiet_NaN(), s.failed_evaluations);
     }
-  });
+    report.runs[k] = std::move(done.summary);
+    report.histories[k] = std::move(done.history);
+  };
+  const optim::JobsTiming timing = optim::run_jobs(ranks, threads, work);
+  if (!ranks.is_root()) return CampaignReport{};
+  if (ranks.size() > 1) log << "tmdopt suite: " << timing.describe(jobs.size(), threads) << "\n";
   if (!run_lines) progress.finish();
 
   // Listed problems: the per-cell statistics and the single-target ECDF of before.
@@ -243,7 +287,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
                             {"reference", report.statistics.references},
                             {"cells", cells},
                             {"runs", runs},
-                            {"provenance", provenance::make(campaign.to_json(), threads)}};
+                            {"provenance", provenance::make(campaign.to_json(), threads, ranks.size())}};
   optim::write_json_atomic(report.summary_path, summary, 1);
   std::string md;
   if (!listed.empty())

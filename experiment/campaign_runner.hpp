@@ -21,6 +21,7 @@
 #include "journal/journal.hpp"
 #include "optim/campaign.hpp"
 #include "optim/registry.hpp"
+#include "parallel/communicator.hpp"
 
 namespace tmdopt::experiment {
 
@@ -41,10 +42,17 @@ std::string optimizer_folder(const std::string& spec);
 /// Checks every spec first (creating each problem and optimiser once, so unknown names and options fail
 /// before anything runs) and that `out` is writable; then runs and writes everything listed above.
 /// `threads_override` > 0 replaces the campaign's "threads". Progress goes to `log`. With a `journal`
-/// (journal/journal.hpp), every run's evaluations and its finish are journaled; a run the journal holds as
-/// finished (and whose run file, when kept, is there) is restored from it, an unfinished one is replayed.
+/// (journal/journal.hpp; one process only), every run's evaluations and its finish are journaled; a run the
+/// journal holds as finished (and whose run file, when kept, is there) is restored from it, an unfinished
+/// one is replayed.
+/// With several `ranks` (an MPI job; every rank calls this with the same campaign), whole runs are spread
+/// over the ranks and each rank's threads (optim/distributed_jobs.hpp, longest expected run first); rank 0
+/// receives every finished run, writes every file and returns the report; the other ranks write nothing
+/// and return an empty report. The outputs are the same for any number of ranks and threads. A journal
+/// with several ranks is refused (InvalidOption).
 CampaignReport run_campaign(const optim::Campaign& campaign, const optim::Registry<optim::Problem>& problems,
                             const optim::Registry<optim::Optimizer>& optimizers, std::ostream& log,
-                            unsigned threads_override = 0, journal::Journal* journal = nullptr);
+                            unsigned threads_override = 0, journal::Journal* journal = nullptr,
+                            const parallel::Communicator& ranks = parallel::serial());
 
 }  // namespace tmdopt::experiment

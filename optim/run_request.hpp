@@ -31,6 +31,9 @@ struct RunRequest {
   bool build_record = true;      ///< build the JSON record at all (a campaign without run files skips it)
   std::optional<Point> start;    ///< start point override (else the problem's own)
   EvaluationLog* log = nullptr;  ///< the run's journal (HarnessOptions::log); not owned, may be null
+  /// The ranks of an MPI job that share this one run (HarnessOptions::ranks), or null: this process alone.
+  /// Not part of the record: ranks change where the points are computed, never the result.
+  const parallel::Communicator* ranks = nullptr;
 
   /// Throws InvalidOption naming the field, its value and the bound broken.
   void validate() const;

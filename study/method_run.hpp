@@ -51,6 +51,9 @@ struct MethodRequest {
   /// The study's journal (journal/journal.hpp), or null: a finished run is restored from it, an unfinished
   /// one replayed; the run's key is its search problem, label, spec and seed.
   journal::Journal* journal = nullptr;
+  /// The ranks that share this one run, each batch's points spread over them (HarnessOptions::ranks);
+  /// null: this process alone.
+  const parallel::Communicator* ranks = nullptr;
 };
 
 /// Runs `request` on `search` (the recorder itself or a view of it); `to_design` maps a point of

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "journal/journal.hpp"
+#include "parallel/communicator.hpp"
 #include "study/study_config.hpp"
 
 namespace tmdopt::study {
@@ -22,6 +23,12 @@ struct StudyOptions {
   /// The journal of the study's optimiser runs (journal/journal.hpp), or null. The sections without an
   /// optimiser (speed sweep, spectrum, time histories) are computed again on resume.
   journal::Journal* journal = nullptr;
+  /// The ranks of an MPI job running this study together (every rank calls run_study with the same
+  /// config), or null: this process alone. The speed sweep's simulations and the runs of each table are
+  /// spread over the ranks as whole jobs (optim/distributed_jobs.hpp); the DH sweeps, the surfaces and
+  /// the fixed designs run on every rank with each batch's points spread (optim/harness.hpp). Rank 0
+  /// writes every file; the outputs are the same for any number of ranks.
+  const parallel::Communicator* ranks = nullptr;
 };
 
 /// Runs every section; progress on `log`. Throws on bad configuration or unwritable output.
