@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "optim/latin_hypercube.hpp"
+#include "optim/surrogate_minimum.hpp"
 
 namespace tmdopt::optim {
 
@@ -14,6 +15,8 @@ constexpr const char* kName = "dycors";
 /// Designs drawn before giving up on a unisolvent one (a random LHD of >= d + 1 points is almost surely
 /// unisolvent; this only guards against a pathological option choice).
 constexpr int kDesignTries = 100;
+/// Lowest-predicted candidates from which the surrogate's minimiser is searched, besides the best point.
+constexpr std::size_t kModelMinimumStarts = 3;
 
 const OptionTable<DycorsOptions>& option_table() {
   static const OptionTable<DycorsOptions> table(
@@ -49,6 +52,12 @@ const OptionTable<DycorsOptions>& option_table() {
         "a perturbed coordinate outside the box: reflect (mirror at the face) or project (onto the face)"},
        {"median_cap", &DycorsOptions::median_cap,
         "replace values above the median by the median before fitting (Regis & Shoemaker 2007)"},
+       {"model_minimum", &DycorsOptions::model_minimum,
+        "end each cycle of weights with the surrogate's own local minimiser (Gutmann 2001), when not within "
+        "min_distance of the data"},
+       {"global_step", &DycorsOptions::global_step,
+        "an ask that opens a cycle of weights draws its candidates uniformly over the box, not around the "
+        "best point (Regis & Shoemaker 2007, global MSRBF)"},
        {"max_evaluations", &DycorsOptions::max_evaluations,
         "own limit on points asked (then 'completed'); 0 = until the harness budget stops the run"}});
   return table;
@@ -75,6 +84,12 @@ bool unisolvent(const std::vector<Point>& design, std::size_t d) {
 
 /// Brings t back into [0, 1]: by reflection at the faces (then clamps what a huge step left outside), or
 /// by projection onto them.
+double euclidean(const Point& a, const Point& b) {
+  double s2 = 0.0;
+  for (std::size_t j = 0; j < a.size(); ++j) s2 += (a[j] - b[j]) * (a[j] - b[j]);
+  return std::sqrt(s2);
+}
+
 double into_unit(double t, bool reflect) {
   if (reflect) {
     if (t < 0.0) t = -t;
@@ -224,9 +239,19 @@ std::vector<Point> Dycors::propose() {
   std::uniform_int_distribution<std::size_t> pick(0, d - 1);
   const bool reflect = options_.boundary == "reflect";
 
-  // Candidates around the best point (DYCORS §3.2), each with its prediction and nearest distance.
+  const std::size_t cycle = options_.weights.size() + (options_.model_minimum ? 1 : 0);
+  // Candidates around the best point (DYCORS §3.2), each with its prediction and nearest distance; for an
+  // ask that opens a cycle of weights, with global_step, uniform over the whole box instead (the global
+  // candidate set of Regis & Shoemaker 2007 §3, "Global Metric Stochastic RBF"): DYCORS's own candidates
+  // never leave a σ-neighbourhood of the best point, so without it a run sees no other basin until it
+  // restarts.
+  const bool global = options_.global_step && weight_index_ % cycle == 0;
   std::vector<Point> cand(candidates_, best_u_);
   for (Point& c : cand) {
+    if (global) {
+      for (double& t : c) t = unit(rng_);
+      continue;
+    }
     bool any = false;
     for (std::size_t j = 0; j < d; ++j)
       if (unit(rng_) < p) {
@@ -243,6 +268,7 @@ std::vector<Point> Dycors::propose() {
 
   std::vector<Point> chosen;
   std::vector<bool> used(cand.size(), false);
+  const double max_weight = *std::max_element(options_.weights.begin(), options_.weights.end());
   for (std::size_t b = 0; b < options_.batch_size; ++b) {
     double s_lo = std::numeric_limits<double>::infinity(), s_hi = -s_lo;
     double d_lo = s_lo, d_hi = -s_lo;
@@ -252,8 +278,21 @@ std::vector<Point> Dycors::propose() {
       d_lo = std::min(d_lo, nearest[i]), d_hi = std::max(d_hi, nearest[i]);
     }
     if (!(s_lo <= s_hi)) break;  // every candidate too close to the data or already chosen
-    const double w = options_.weights[weight_index_ % options_.weights.size()];
+    const std::size_t step = weight_index_ % cycle;
     ++weight_index_;
+    if (step == options_.weights.size()) {
+      // The cycle's last step: the surrogate's own minimiser (Gutmann 2001 §4; surrogate_minimum.hpp),
+      // searched from the best point and the lowest-predicted candidates; taken when it is at least
+      // min_distance from the data and from the batch so far, else this step scores the candidates with
+      // the largest weight instead.
+      if (const auto m = model_minimum(cand, predicted, used, chosen)) {
+        chosen.push_back(*m);
+        for (std::size_t i = 0; i < cand.size(); ++i)
+          nearest[i] = std::min(nearest[i], euclidean(cand[i], *m));
+        continue;
+      }
+    }
+    const double w = step < options_.weights.size() ? options_.weights[step] : max_weight;
     std::size_t best = cand.size();
     double best_score = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < cand.size(); ++i) {
@@ -265,11 +304,8 @@ std::vector<Point> Dycors::propose() {
     }
     used[best] = true;
     chosen.push_back(cand[best]);
-    for (std::size_t i = 0; i < cand.size(); ++i) {
-      double s2 = 0.0;
-      for (std::size_t j = 0; j < d; ++j) s2 += (cand[i][j] - cand[best][j]) * (cand[i][j] - cand[best][j]);
-      nearest[i] = std::min(nearest[i], std::sqrt(s2));
-    }
+    for (std::size_t i = 0; i < cand.size(); ++i)
+      nearest[i] = std::min(nearest[i], euclidean(cand[i], cand[best]));
   }
   // Every candidate within min_distance of the data: the neighbourhood is exhausted at this σ. Propose
   // uniform points instead (they are far from the data with probability 1) and count a failure, so that σ
@@ -280,6 +316,27 @@ std::vector<Point> Dycors::propose() {
     chosen.push_back(u);
   }
   return chosen;
+}
+
+std::optional<Point> Dycors::model_minimum(const std::vector<Point>& cand,
+                                           const std::vector<double>& predicted,
+                                           const std::vector<bool>& used,
+                                           const std::vector<Point>& chosen) const {
+  // Starts: the run's best point and the kStarts lowest-predicted unused candidates.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < cand.size(); ++i)
+    if (!used[i]) order.push_back(i);
+  const std::size_t k = std::min<std::size_t>(kModelMinimumStarts, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k), order.end(),
+                    [&](std::size_t a, std::size_t b) { return predicted[a] < predicted[b]; });
+  std::vector<Point> starts{best_u_};
+  for (std::size_t i = 0; i < k; ++i) starts.push_back(cand[order[i]]);
+  const SurrogateMinimum m = minimize_surrogate(model_, starts);
+  double nearest = 0.0;
+  model_.evaluate(m.u, &nearest);
+  for (const Point& c : chosen) nearest = std::min(nearest, euclidean(m.u, c));
+  if (nearest < options_.min_distance) return std::nullopt;
+  return m.u;
 }
 
 void Dycors::tell(const std::vector<Point>& xs, const std::vector<double>& fs) {

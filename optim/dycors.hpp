@@ -17,13 +17,19 @@
 //     (n evaluations of this run so far, N = n0 + horizon; at least one coordinate, drawn uniformly, is
 //     always perturbed) by σ·N(0, 1), and brought back into the cube by reflection at the faces or
 //     projection onto them (option boundary).
+//     With global_step, an ask that opens a cycle of weights draws the m candidates uniformly over the cube
+//     instead (the global candidate set of Regis & Shoemaker 2007's Global MSRBF).
 //  3. Score each candidate c with the predicted value and the distance Δ(c) to the evaluated points,
 //         V_R = (s(c) − s_min) / (s_max − s_min),   V_D = (Δ_max − Δ(c)) / (Δ_max − Δ_min),
 //         W = w V_R + (1 − w) V_D                                           (Regis & Shoemaker 2007 §3.1)
 //     and take the lowest W, with w cycling through `weights` from one proposal to the next. Candidates
 //     closer than min_distance to a known point are excluded. A batch of q points is chosen one after
 //     another, each chosen point counting as evaluated for the distances of the next (one ask = q points,
-//     evaluated in parallel by the harness).
+//     evaluated in parallel by the harness). With model_minimum, each cycle of weights ends with one more
+//     step: the model's own minimiser over the cube (surrogate_minimum.hpp; Gutmann 2001 §4), when it is
+//     at least min_distance from the data. Both are off by default (the published DYCORS); on vbtmd
+//     neither measurably helped (results/expensive/README.md) and on Hartmann-3 they cost convergence.
+
 //  4. Step adaptation (DYCORS §3.2, counted per batch): a batch that improves the run's best by more than
 //     improvement·|f*| is a success, otherwise a failure; after success_tolerance consecutive successes
 //     σ ← min(2σ, sigma_max), after failure_tolerance consecutive failures σ ← σ/2.
@@ -36,6 +42,7 @@
 // (rbf_interpolant.hpp); bench/bench_rbf.cpp measures both at n = 1000.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -78,6 +85,14 @@ struct DycorsOptions {
   std::string boundary = "reflect";
   /// Replace values above the median by the median before fitting (Regis & Shoemaker 2007).
   bool median_cap = true;
+  /// End each cycle of `weights` with one more step: the surrogate's local minimiser over the box
+  /// (surrogate_minimum.hpp; Gutmann 2001 §4), when it is at least min_distance from the data (else the
+  /// step scores the candidates with the largest weight).
+  bool model_minimum = false;
+  /// An ask that opens a cycle of `weights` draws its m candidates uniformly over the box instead of around
+  /// the best point (the global candidate set of Regis & Shoemaker 2007's Global MSRBF); its first weight
+  /// then scores far and unexplored points.
+  bool global_step = false;
   /// The optimiser's own limit on points asked (then 'completed'); 0 = until the harness budget.
   std::size_t max_evaluations = 0;
 
@@ -108,6 +123,10 @@ class Dycors : public Optimizer {
   void start_run();              ///< new design, fresh model, σ = sigma_init
   std::vector<Point> propose();  ///< q candidates chosen by the weighted score
   double perturbation_probability() const;
+  /// The surrogate's minimiser from the best point and the lowest-predicted unused candidates; none when it
+  /// lies within min_distance of the data or of `chosen`.
+  std::optional<Point> model_minimum(const std::vector<Point>& cand, const std::vector<double>& predicted,
+                                     const std::vector<bool>& used, const std::vector<Point>& chosen) const;
   Point to_unit(const Point& x) const;
   Point from_unit(const Point& u) const;
 

@@ -153,4 +153,16 @@ double RbfInterpolant::evaluate(const Point& x, double* min_distance) const {
   return s;
 }
 
+Point RbfInterpolant::gradient(const Point& x) const {
+  if (!fitted_) throw std::logic_error("rbf: gradient() before fit()");
+  Point g(dimension_);
+  for (std::size_t j = 0; j < dimension_; ++j) g[j] = coefficients_(static_cast<Eigen::Index>(j + 1));
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const double w =
+        3.0 * coefficients_(static_cast<Eigen::Index>(dimension_ + 1 + i)) * distance(x, points_[i]);
+    for (std::size_t j = 0; j < dimension_; ++j) g[j] += w * (x[j] - points_[i][j]);
+  }
+  return g;
+}
+
 }  // namespace tmdopt::optim

@@ -60,6 +60,10 @@ class RbfInterpolant {
   /// min_i ‖x − x_i‖ (computed in the same pass).
   double evaluate(const Point& x, double* min_distance = nullptr) const;
 
+  /// ∇s(x) = c + Σ_i λ_i φ'(r_i) (x − x_i) / r_i = c + 3 Σ_i λ_i r_i (x − x_i), r_i = ‖x − x_i‖ (φ = r³ is
+  /// C², so the gradient is continuous, 0-contribution at a data point); O(n d). Requires fit().
+  Point gradient(const Point& x) const;
+
   /// How many times the inverse was rebuilt from scratch (the first build included).
   std::size_t refactorisations() const { return refactorisations_; }
 

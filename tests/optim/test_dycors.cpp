@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -232,6 +233,66 @@ TEST(Dycors, RestartsWhenStalledOrStops) {
   EXPECT_NE(own.message.find("in 3 run(s)"), std::string::npos) << own.message;
 }
 
+TEST(Dycors, EndsEachWeightCycleWithTheSurrogatesMinimiser) {
+  // f is linear, so after the design the model is f itself (the tail reproduces it, λ = 0; median_cap off,
+  // which would bend it) and its minimiser over the box is the lower corner (−1, 0). With one weight, 0
+  // (pure distance, far from the corner), the cycle is two steps: the first proposal (trace index n0 = 6)
+  // scores candidates, the second (index 7) is the model's minimiser, exactly the corner. Without the
+  // step it is not.
+  class Plane : public Problem {
+   public:
+    std::string name() const override { return "plane"; }
+    std::size_t dimension() const override { return 2; }
+    Bounds bounds() const override { return {{-1, 0}, {2, 3}}; }
+    double evaluate(const Point& x) const override { return x[0] + 2.0 * x[1]; }
+  } plane;
+  const auto with =
+      test_tools::run_optimizer("dycors:median_cap=false,model_minimum=true,weights=[0]", plane, 12, 1);
+  ASSERT_EQ(with.trace.size(), 12u);
+  EXPECT_NEAR(with.trace[7].x[0], -1.0, 1e-9);
+  EXPECT_NEAR(with.trace[7].x[1], 0.0, 1e-9);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_GT(with.trace[i].f, -1.0 + 1e-3) << "entry " << i;
+  const auto without = test_tools::run_optimizer("dycors:median_cap=false,weights=[0]", plane, 12, 1);
+  EXPECT_GT(without.trace[7].f, -1.0 + 1e-3);
+  // The corner once evaluated, the next cycle's minimiser would repeat it: that step scores the candidates
+  // instead (never a point within min_distance of the data).
+  const auto longer =
+      test_tools::run_optimizer("dycors:median_cap=false,model_minimum=true,weights=[0]", plane, 40, 1);
+  std::size_t at_corner = 0;
+  for (const auto& e : longer.trace) at_corner += e.f < -1.0 + 1e-9 ? 1 : 0;
+  EXPECT_EQ(at_corner, 1u);
+}
+
+TEST(Dycors, GlobalStepProposesFarFromTheData) {
+  // With weights = [0] the score is the distance alone, so each proposal is the candidate farthest from
+  // the data. global_step draws the candidates over the whole box, so that proposal lies in a large hole of
+  // the design; DYCORS's own candidates stay within a few σ = 0.01 of the best point, so theirs is close.
+  const auto p = problem("branin");
+  const auto nearest_to_earlier = [&](const Result& r, std::size_t k) {
+    const auto bx = p->bounds();
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < k; ++i) {
+      double s2 = 0.0;
+      for (std::size_t j = 0; j < 2; ++j) {
+        const double w = bx.upper[j] - bx.lower[j];
+        s2 += std::pow((r.trace[k].x[j] - r.trace[i].x[j]) / w, 2);
+      }
+      best = std::min(best, std::sqrt(s2));
+    }
+    return best;
+  };
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const std::string small = "sigma_init=0.01,sigma_min=0.005,sigma_max=0.01,weights=[0]";
+    const auto global = test_tools::run_optimizer("dycors:global_step=true," + small, *p, 7, seed);
+    const auto local = test_tools::run_optimizer("dycors:" + small, *p, 7, seed);
+    // Six design points in the unit square leave holes of radius > 0.2; 100 normal steps of σ = 0.01
+    // (reflected) stay within 0.1 of the best point (measured on seeds 1-3: global 0.43-0.53, local
+    // 0.031-0.036).
+    EXPECT_GT(nearest_to_earlier(global, 6), 0.2) << "seed " << seed;
+    EXPECT_LT(nearest_to_earlier(local, 6), 0.1) << "seed " << seed;
+  }
+}
+
 TEST(Dycors, InvalidOptionsNameTheOption) {
   const auto& reg = optimizer_registry();
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -262,7 +323,7 @@ TEST(Dycors, SpecRoundTripsAndIsListed) {
   EXPECT_EQ(optimizer_registry().create(opt->spec())->options_json(), opt->options_json());
   const auto* entry = optimizer_registry().find("dycors");
   ASSERT_NE(entry, nullptr);
-  EXPECT_EQ(entry->options.size(), 16u);
+  EXPECT_EQ(entry->options.size(), 18u);
 }
 
 }  // namespace
