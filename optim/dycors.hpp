@@ -29,7 +29,6 @@
 //     step: the model's own minimiser over the cube (surrogate_minimum.hpp; Gutmann 2001 §4), when it is
 //     at least min_distance from the data. Both are off by default (the published DYCORS); on vbtmd
 //     neither measurably helped (results/expensive/README.md) and on Hartmann-3 they cost convergence.
-
 //  4. Step adaptation (DYCORS §3.2, counted per batch): a batch that improves the run's best by more than
 //     improvement·|f*| is a success, otherwise a failure; after success_tolerance consecutive successes
 //     σ ← min(2σ, sigma_max), after failure_tolerance consecutive failures σ ← σ/2.
