@@ -9,7 +9,10 @@
 3. What the model fitted to a run's first n points predicts at the best point known, x* (D_z 1.83644 mm,
    results/study/methods.json, Nelder-Mead from the DH point), and where its own minimum is (L-BFGS-B on
    the model from the run's best point): the distance from the run's best point in the unit cube.
-Usage: /usr/bin/python3 scripts/expensive_diagnostics.py results/expensive/vbtmd3_local/runs/*dycors*.json
+4. With --slices POINTS.csv VALUES.json (`tmdopt evaluate` of axis slices through x*): the excess over
+   f(x*) at steps h and 2h along each variable (|h| -> twice the excess is a kink, h^2 -> four times a smooth
+   minimum) and the interval of each variable, the others at x*, within 0.1 % of 1.8364 mm.
+Usage: /usr/bin/python3 scripts/expensive_diagnostics.py [--slices P.csv V.json] RUN.json...
 """
 import json
 import sys
@@ -37,7 +40,42 @@ def loo(u, f, scale):
     return np.array(err)
 
 
+def slices(points_csv, values_json):
+    x = np.loadtxt(points_csv, delimiter=",")
+    f = np.array(json.load(open(values_json))["f"])
+    f0 = f[np.all(np.isclose(x, X_STAR, rtol=0, atol=1e-12), axis=1)][0]
+    print("slices through x* = %s, f(x*) = %.5f mm" % (X_STAR.round(5).tolist(), f0))
+    target = REF * 1.001
+    for j, name in enumerate(("mu", "alpha", "zeta")):
+        on = np.all(np.isclose(np.delete(x, j, axis=1), np.delete(X_STAR, j)), axis=1)
+        t, v = x[on, j], f[on]
+        order = np.argsort(t)
+        t, v = t[order], v[order]
+        h = 0.0025 * (HI[j] - LO[j]) * 0.8  # the fine slice's step: 0.2 % of the range
+        rows = []
+        for sign in (-1, 1):
+            e1 = np.interp(X_STAR[j] + sign * h, t, v) - f0
+            e2 = np.interp(X_STAR[j] + 2 * sign * h, t, v) - f0
+            rows.append("%s: excess %.5f at h, %.5f at 2h (ratio %.2f)" % ("-" if sign < 0 else "+", e1, e2,
+                                                                            e2 / e1))
+        # the 0.1 % interval: walk out from x* on each side to the first slice point above the target
+        # and interpolate linearly between it and the point before
+        def crossing(ts, vs):
+            for k in range(1, len(ts)):
+                if vs[k] > target:
+                    return ts[k - 1] + (target - vs[k - 1]) * (ts[k] - ts[k - 1]) / (vs[k] - vs[k - 1])
+            return ts[-1]
+        below = t <= X_STAR[j]
+        lo = crossing(t[below][::-1], v[below][::-1])
+        hi = crossing(t[t >= X_STAR[j]], v[t >= X_STAR[j]])
+        print("  %-5s h = %.5f; %s; within 0.1 %%: [%.5f, %.5f], width %.5f = %.2f %% of its range" % (
+            name, h, "; ".join(rows), lo, hi, hi - lo, 100 * (hi - lo) / (HI[j] - LO[j])))
+
+
 def main(paths):
+    if paths[:1] == ["--slices"]:
+        slices(paths[1], paths[2])
+        paths = paths[3:]
     print("LOO errors of the cubic RBF (mm); tolerance of the 0.1 %% target = %.4f mm" % (REF * 0.001))
     print("run  n  scale(mu,alpha,zeta)  median|e|  |e| at the best point  |e| on points within 1 %  std f")
     for path in paths:

@@ -29,7 +29,9 @@ def first_reach(trace, target):
     for e in trace:
         f = e["f"]
         if isinstance(f, (int, float)) and f <= target:
-            return e["index"] + 1
+            # trace entries carry the 1-based "evaluation" (or, in files written before it, the 0-based
+            # "index")
+            return e["evaluation"] if "evaluation" in e else e["index"] + 1
     return None
 
 
@@ -67,6 +69,25 @@ def load_runs(dirs):
     return runs
 
 
+def dedupe(runs):
+    """A run (optimiser, seed) given by two campaigns (a rerun of the same configuration) is kept once;
+    the two must have the same trace (x and f of every evaluation), else this is an error: the comparison
+    would mix two different runs under one name."""
+    seen = {}
+    out = []
+    for r in runs:
+        key = (r["optimizer"], r["seed"])
+        if key in seen:
+            a, b = seen[key]["trace"], r["trace"]
+            if [(e["x"], e["f"]) for e in a] != [(e["x"], e["f"]) for e in b]:
+                raise SystemExit(f"{key}: {seen[key]['campaign']} and {r['campaign']} differ")
+            print(f"{key[0]} seed {key[1]}: {r['campaign']} repeats {seen[key]['campaign']} exactly")
+            continue
+        seen[key] = r
+        out.append(r)
+    return out
+
+
 def median_or_none(values, n):
     """Median over all n runs, unsolved runs counted as +inf (None when more than half are unsolved)."""
     full = sorted(values + [math.inf] * (n - len(values)))
@@ -86,7 +107,7 @@ def main():
     targets = [(f"{100 * r:g} %", a.ref * (1 + r)) for r in a.rel] + [(f"f <= {t:g}", t) for t in a.abs]
     if not targets:
         raise SystemExit("give --ref with --rel, or --abs")
-    runs = load_runs(a.dirs)
+    runs = dedupe(load_runs(a.dirs))
     order = []
     for r in runs:
         if r["optimizer"] not in order:
