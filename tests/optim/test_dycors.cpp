@@ -11,6 +11,7 @@
 
 #include "common/expect_error.hpp"
 #include "common/optimizer_test_tools.hpp"
+#include "common/random_points.hpp"
 #include "optim/dycors.hpp"
 #include "optim/latin_hypercube.hpp"
 #include "optim/rbf_interpolant.hpp"
@@ -21,12 +22,7 @@ namespace tmdopt::optim {
 namespace {
 
 std::vector<Point> random_points(std::size_t n, std::size_t d, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Point> xs(n, Point(d));
-  for (auto& x : xs)
-    for (double& t : x) t = u(rng);
-  return xs;
+  return test_tools::random_unit_points(n, d, seed);
 }
 
 double smooth(const Point& x) {

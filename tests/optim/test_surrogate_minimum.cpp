@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/random_points.hpp"
 #include "optim/rbf_interpolant.hpp"
 #include "optim/surrogate_minimum.hpp"
 
@@ -13,12 +14,7 @@ namespace tmdopt::optim {
 namespace {
 
 std::vector<Point> random_points(std::size_t n, std::size_t d, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Point> xs(n, Point(d));
-  for (auto& x : xs)
-    for (double& t : x) t = u(rng);
-  return xs;
+  return test_tools::random_unit_points(n, d, seed);
 }
 
 RbfInterpolant fitted(const std::vector<Point>& xs, double (*f)(const Point&)) {
