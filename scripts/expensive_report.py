@@ -148,11 +148,24 @@ def main():
                   {budget})
     for (n, t), ti in zip(targets, range(len(targets))):
         fig, ax = plt.subplots(figsize=(8, 5))
+        # only the optimisers with a run within the target get a line (a flat zero line says nothing and
+        # hides the others); the rest are counted under the plot
+        colours = plt.get_cmap("tab20").colors
+        unsolved = 0
+        drawn = 0
         for row in table["optimizers"]:
             per = row["targets"][ti]["per_run"]
+            if not any(p is not None for p in per):
+                unsolved += 1
+                continue
             frac = [sum(1 for p in per if p is not None and p <= b) / len(per) for b in grid]
             style = "-" if "dycors" in row["optimizer"] else "--"
-            ax.step(grid, frac, where="post", linestyle=style, label=f'{row["optimizer"][:40]} ({len(per)})')
+            ax.step(grid, frac, where="post", linestyle=style, color=colours[drawn % len(colours)],
+                    label=f'{row["optimizer"][:40]} ({len(per)})')
+            drawn += 1
+        if unsolved:
+            fig.text(0.01, 0.01, f"{unsolved} more optimiser(s) with no run within the target: see the table",
+                     fontsize="x-small")
         ax.set_xscale("log")
         ax.set_ylim(-0.02, 1.02)
         ax.set_xlabel("evaluations")
