@@ -17,6 +17,9 @@
 
 namespace tmdopt::optim {
 
+/// Now in ISO 8601 UTC, "2026-12-17T21:14:20Z" (the manifest's and the journal's time stamps).
+std::string utc_now();
+
 /// 64-bit FNV-1a of the canonical (sorted-key, compact) dump of `config`, as 16 hex digits.
 std::string config_hash(const nlohmann::json& config);
 
@@ -38,6 +41,9 @@ class OutputDir {
   void finish(const nlohmann::json& summary = nlohmann::json::object());
   const std::string& dir() const { return dir_; }
   Previous previous() const { return previous_; }
+  /// The state the folder's manifest had before this claim: "running" (a run that never finished: it was
+  /// killed or stopped — the lock rules out one still going), "complete", or "" (no manifest).
+  const std::string& previous_state() const { return previous_state_; }
   const std::string& hash() const { return hash_; }
 
  private:
@@ -48,6 +54,7 @@ class OutputDir {
   int lock_fd_ = -1;
   nlohmann::json manifest_;
   Previous previous_ = Previous::kNone;
+  std::string previous_state_;
   std::string hash_;
 };
 
