@@ -164,12 +164,26 @@ double failure_penalty(const CallbackContext& ctx) {
   return ctx.worst_finite + spread;
 }
 
+// The value handed back once the run is stopping (budget or target reached, an error): NLopt discards it
+// (nlopt_optimize returns NLOPT_FORCED_STOP), but some methods compute with it before they test the stop
+// flag. NEWUOA_BOUND puts it into its quadratic model and solves the next trust-region step with MMA on a
+// fresh nlopt_opt of its own (newuoa.c, trsapp/bigden: nlopt_create(NLOPT_LD_MMA)), which neither
+// nlopt_force_stop nor maxtime reaches; with +inf the model turns NaN and MMA's dual loop never ends
+// (mma.c: inner_done = dd.gval >= fcur is false for NaN; NLopt issue #117) and never calls the objective
+// again. Found on bbob f1, D = 2, instance 4: evaluation 6 hits the target, +inf went back, NLopt 2.7.1
+// spun forever. A finite value (the best one seen) keeps every method's arithmetic finite.
+double stopping_value(const CallbackContext& ctx) {
+  const double best = ctx.harness->best_f();  // includes the evaluation that triggered the stop
+  if (std::isfinite(best)) return best;
+  return std::isfinite(ctx.best_finite) ? ctx.best_finite : 0.0;
+}
+
 // NLopt's objective (nlopt_func). noexcept and catching everything: no exception may unwind through
 // NLopt's C frames (NLopt reference, "Forced termination": call nlopt_force_stop from the objective and
 // return; nlopt_optimize then returns NLOPT_FORCED_STOP).
 double nlopt_objective(unsigned n, const double* x, double* gradient, void* data) noexcept {
   auto& ctx = *static_cast<CallbackContext*>(data);
-  if (ctx.error) return HUGE_VAL;  // stopping: NLopt may call again before it checks the flag
+  if (ctx.error) return stopping_value(ctx);  // stopping: NLopt may call again before it checks the flag
   try {
     if (gradient != nullptr)
       throw std::logic_error("NLopt asked for a gradient; only derivative-free algorithms are registered");
@@ -198,7 +212,7 @@ double nlopt_objective(unsigned n, const double* x, double* gradient, void* data
   } catch (...) {
     ctx.error = std::current_exception();
     nlopt_force_stop(ctx.opt);
-    return HUGE_VAL;
+    return stopping_value(ctx);
   }
 }
 
