@@ -8,7 +8,6 @@
 #include <memory>
 #include <mutex>
 #include <ostream>
-#include <random>
 #include <set>
 
 #include "experiment/coco_export.hpp"
@@ -28,17 +27,6 @@ using optim::CampaignProblem;
 
 /// Per-run lines are kept for small campaigns; a large one shows only the progress display.
 constexpr std::size_t kMaxRunLines = 1000;
-
-/// A start point drawn uniformly in the box from the run's seed (53-bit uniforms from std::mt19937_64).
-optim::Point uniform_start(const optim::Bounds& b, std::uint64_t seed) {
-  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
-  optim::Point x(b.lower.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    x[i] = b.lower[i] + u * (b.upper[i] - b.lower[i]);
-  }
-  return x;
-}
 
 struct PreparedProblem {
   CampaignProblem meta;
@@ -134,9 +122,9 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     req.record_trace = true;  // the history is read from it; written to the run file only when kept
     req.trace_in_record = campaign.keep_trace;
     req.build_record = campaign.run_files;  // a trace as JSON costs more than a bbob run
-    if (!p.meta.suite.empty())
-      req.start = uniform_start(p.instance->bounds(), job.seed);
-    else if (campaign.random_start)  // "start": "random" for listed problems (optim/campaign.hpp)
+    // a suite's runs (one per instance) and listed problems with "start": "random" start from the same
+    // generator (optim/random_start.hpp), at the run's seed
+    if (!p.meta.suite.empty() || campaign.random_start)
       req.start = optim::random_start_point(p.instance->bounds(), job.seed);
     std::unique_ptr<optim::Problem> own;
     if (!p.instance->thread_safe() && threads > 1) own = problems.create(p.meta.spec);

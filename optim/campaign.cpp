@@ -417,17 +417,6 @@ nlohmann::json Campaign::to_json() const {
   return j;
 }
 
-Point random_start_point(const Bounds& box, std::uint64_t seed) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    static_cast<std::uint32_t>(kRandomStartStream),
-                    static_cast<std::uint32_t>(kRandomStartStream >> 32)};
-  std::mt19937_64 rng(seq);
-  Point x(box.dimension());
-  for (std::size_t i = 0; i < x.size(); ++i)
-    x[i] = std::uniform_real_distribution<double>(box.lower[i], box.upper[i])(rng);
-  return x;
-}
-
 nlohmann::json to_json(const RunSummary& r) {
   return {{"problem", r.problem},
           {"optimizer", r.optimizer},
@@ -640,7 +629,8 @@ std::string comparison_markdown(const Campaign& campaign, const std::vector<Cell
         << (c.ert ? fmt(*c.ert) : "—") << " | " << c.failed_evaluations << " |\n";
       if (c.identical_repeats)
         s << "| ↳ all " << c.runs << " repeats of `" << c.optimizer
-          << "` are the same run (identical f sequences: the seed changes nothing for it) | | | | | | | | |\n";
+          << "` are the same run (identical f sequences: the seed changes nothing for it) | | | | | | | | "
+             "|\n";
     }
   }
   return s.str();

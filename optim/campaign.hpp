@@ -23,14 +23,15 @@
 //    optional: "keep_trace": false, "stop_at_target": true, "threads": 1, "cache": false,
 //              "ecdf_points_per_decade": 10,
 //              "start": "problem" | "random"}
-// start=random gives local methods a different start per seed: x0 ~ U(box), drawn from a std::mt19937_64
-// seeded with seed_seq{seed, kRandomStartStream} — the same x0 for every optimiser at the same seed
-// (common random numbers), and a stream apart from the optimiser's own (which is seeded with the seed).
+// start=random gives local methods a different start per seed: x0 ~ U(box) from random_start_point
+// (optim/random_start.hpp) — the same x0 for every optimiser at the same seed (common random numbers),
+// and a stream apart from the optimiser's own (which is seeded with the seed).
 //              "ecdf_points_per_decade": 10, "export": ["coco", "ioh"], "run_files": true,
 //              "bootstrap": {"resamples": 1000, "seed": 1}}
 // A suite runs each optimiser once per instance (COCO: the instances are the repetitions), with a seed
 // derived from (suite, function, dimension, instance) and a start point drawn uniformly in the box from
-// that seed, so deterministic optimisers have distinct runs too. "threads" runs whole runs in parallel.
+// that seed by the same random_start_point, so deterministic optimisers have distinct runs too.
+// "threads" runs whole runs in parallel.
 
 #include <cstdint>
 #include <iosfwd>
@@ -41,6 +42,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "optim/random_start.hpp"
 #include "optim/registry.hpp"
 #include "optim/result.hpp"
 
@@ -114,12 +116,6 @@ struct Campaign {
   static Campaign from_json(const nlohmann::json& j);
   nlohmann::json to_json() const;
 };
-
-/// The stream tag of random start points ("start" in ASCII), see above.
-inline constexpr std::uint64_t kRandomStartStream = 0x7374617274;
-
-/// The random start point of seed `seed` in `box` (campaign "start": "random").
-Point random_start_point(const Bounds& box, std::uint64_t seed);
 
 /// One run of a campaign, as summarised for the statistics.
 struct RunSummary {

@@ -202,6 +202,15 @@ TEST(Campaign, SuiteRunsOncePerInstanceWithDistinctStarts) {
     seeds.insert(rep.runs[k].seed);
     if (h.optimizer == "nlopt_neldermead" && h.function == "1" && h.dimension == 2)
       hashes.insert(rep.runs[k].trace_hash);
+    // the start is optim's one uniform generator at the run's seed: a local method's first evaluation
+    // (the first .dat step) is f at that point
+    if (h.optimizer == "nlopt_neldermead" || h.optimizer == "ps") {
+      const auto problem = test_problems().create(rep.runs[k].problem);
+      const Point x0 = random_start_point(problem->bounds(), rep.runs[k].seed);
+      ASSERT_FALSE(h.steps.empty());
+      EXPECT_EQ(h.steps.front().evaluation, 1u);
+      EXPECT_EQ(h.steps.front().best_f, problem->evaluate(x0)) << rep.runs[k].problem << " " << h.optimizer;
+    }
   }
   EXPECT_EQ(seeds.size(), 12u);  // one seed per (function, dimension, instance), shared by the optimizers
   EXPECT_EQ(hashes.size(), 3u);

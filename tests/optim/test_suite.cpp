@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include <unistd.h>
@@ -121,6 +121,20 @@ TEST(Campaign, RandomStartPointsPerSeed) {
   EXPECT_NE(a, random_start_point(box, 4));
   std::mt19937_64 own(3);
   EXPECT_NE(a[0], std::uniform_real_distribution<double>(-1.0, 1.0)(own));
+  // The formula written out equals libstdc++'s uniform_real_distribution on the same engine bit for bit
+  // (the draw results/expensive was made with), and a few values are pinned for every library.
+#ifdef __GLIBCXX__
+  for (std::uint64_t s = 0; s < 500; ++s) {
+    std::seed_seq seq{static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(s >> 32),
+                      static_cast<std::uint32_t>(kRandomStartStream),
+                      static_cast<std::uint32_t>(kRandomStartStream >> 32)};
+    std::mt19937_64 rng(seq);
+    const double x0 = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+    const double x1 = std::uniform_real_distribution<double>(10.0, 20.0)(rng);
+    EXPECT_EQ(random_start_point(box, s), (Point{x0, x1})) << "seed " << s;
+  }
+#endif
+  EXPECT_EQ(random_start_point(box, 3), (Point{0.039690680070456619, 15.321467623594877}));
   // Over many seeds the starts are uniform: the mean of x1 over 2000 seeds is 15 within 5 standard errors.
   double sum = 0;
   for (std::uint64_t s = 0; s < 2000; ++s) sum += random_start_point(box, s)[1];
