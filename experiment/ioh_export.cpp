@@ -49,6 +49,11 @@ std::vector<std::string> write_ioh(const std::vector<RunHistory>& runs, const st
                           s.best_f - fopt);
             dat += buf;
           }
+          if (h->steps.empty() || h->steps.back().evaluation < h->evaluations) {  // the closing row
+            std::snprintf(buf, sizeof buf, "%lu %.10e\n", static_cast<unsigned long>(h->evaluations),
+                          h->best_f - fopt);
+            dat += buf;
+          }
           const std::uint64_t best_at = h->steps.empty() ? 0 : h->steps.back().evaluation;
           jruns.push_back({{"instance", h->instance},
                            {"evals", h->evaluations},

@@ -187,6 +187,16 @@ TEST_F(Exports, IohFilesFollowTheAnalyzersLayout) {
       EXPECT_TRUE(std::regex_match(l, row)) << l;
   }
   EXPECT_EQ(headers, 3u);
+  // each run ends with a row at its last evaluation (IOHanalyzer's maxRT is the largest count in the file)
+  std::vector<std::uint64_t> last_rows;
+  for (const auto& l : dat)
+    if (l == "evaluations raw_y")
+      last_rows.push_back(0);
+    else
+      last_rows.back() = std::stoull(l.substr(0, l.find(' ')));
+  ASSERT_EQ(last_rows.size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r)
+    EXPECT_EQ(last_rows[r], meta["scenarios"][1]["runs"][r]["evals"].get<std::uint64_t>()) << "run " << r;
 }
 
 TEST_F(Exports, IohRoundTripGivesTheSameErt) {
