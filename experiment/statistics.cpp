@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "experiment/bbob_suite.hpp"
 #include "experiment/ert.hpp"
+#include "experiment/simulated_restarts.hpp"
 #include "optim/campaign.hpp"
 #include "optim/result.hpp"
 
@@ -46,6 +48,26 @@ std::string number(double v) {
   return s.str();
 }
 
+/// Restart ECDFs run on to this many decades past the budget.
+constexpr double kRestartDecades = 2.0;
+
+/// An ECDF on x = 0, 0.1, … up to x_max (the last point at x_max): the fraction of `trials` whose sorted
+/// `solved` evaluations are <= D · 10^x.
+void fill_curve(EcdfCurve& c, const std::vector<std::uint64_t>& solved, double x_max) {
+  for (int k = 0;; ++k) {
+    double x = k / 10.0;
+    const bool last = x >= x_max - 1e-12;
+    if (last) x = std::max(x_max, 0.0);
+    const double b = static_cast<double>(c.dimension) * std::pow(10.0, x) * (1.0 + 1e-12);
+    const auto n = std::upper_bound(solved.begin(), solved.end(), b,
+                                    [](double v, std::uint64_t e) { return v < static_cast<double>(e); }) -
+                   solved.begin();
+    c.x.push_back(x);
+    c.fraction.push_back(static_cast<double>(n) / static_cast<double>(c.trials));
+    if (last) break;
+  }
+}
+
 /// Budgets D·{1, 2, 5}·10^k <= budget, and the budget itself.
 std::vector<std::uint64_t> fixed_budgets(std::size_t dimension, std::uint64_t budget) {
   std::vector<std::uint64_t> b;
@@ -67,6 +89,8 @@ double reference_of(const RunHistory& h, const std::vector<RunHistory>& all) {
 
 Statistics compute_statistics(const std::vector<RunHistory>& runs, const StatisticsOptions& options) {
   if (options.resamples < 1) throw optim::InvalidInput("statistics: resamples must be >= 1, got 0");
+  if (options.restart_samples < 1)
+    throw optim::InvalidInput("statistics: restart_samples must be >= 1, got 0");
   const auto ref = references(runs);
   const auto& targets = coco_targets();
   Statistics out;
@@ -178,22 +202,35 @@ Statistics compute_statistics(const std::vector<RunHistory>& runs, const Statist
     if (suite == "bbob")
       for (int g = 0; g < 5; ++g) group_keys.push_back(bbob_group_key(g));
     for (const auto& group : group_keys) {
-      std::vector<std::uint64_t> solved;  // hit evaluations
-      std::size_t trials = 0;
+      std::vector<std::uint64_t> solved, simulated;  // hit evaluations; simulated runtimes
+      std::size_t trials = 0, simulated_trials = 0;
       std::uint64_t budget = 0;
       for (const auto& key : order) {
         const auto& [o, s, f, d] = key;
         if (o != optimizer || s != suite || d != dimension) continue;
         if (group != "all" && bbob_group_key(bbob_group(groups[key].front()->function_id)) != group) continue;
-        for (const auto* h : groups[key]) budget = std::max({budget, h->budget, h->evaluations});
-        for (const auto& per_target : hits[key])
+        std::vector<std::uint64_t> lengths;
+        for (const auto* h : groups[key]) {
+          budget = std::max({budget, h->budget, h->evaluations});
+          lengths.push_back(h->evaluations);
+        }
+        std::mt19937_64 rng(optim::fnv1a64("restarts|" + std::to_string(options.seed) + "|" + o + "|" + s +
+                                           "|" + f + "|" + std::to_string(d)));
+        for (const auto& per_target : hits[key]) {
           for (std::uint64_t e : per_target) {
             ++trials;
             if (e > 0) solved.push_back(e);
           }
+          const auto sim = simulated_runtimes(per_target, lengths, options.restart_samples, rng);
+          simulated.insert(simulated.end(), sim.begin(), sim.end());
+          simulated_trials +=
+              sim.empty() ? (options.restart_samples + lengths.size() - 1) / lengths.size() * lengths.size()
+                          : sim.size();
+        }
       }
       if (trials == 0) continue;
       std::sort(solved.begin(), solved.end());
+      std::sort(simulated.begin(), simulated.end());
       EcdfCurve c;
       c.optimizer = optimizer;
       c.suite = suite;
@@ -202,20 +239,12 @@ Statistics compute_statistics(const std::vector<RunHistory>& runs, const Statist
       c.trials = trials;
       const double x_max = std::log10(static_cast<double>(std::max<std::uint64_t>(budget, 1)) /
                                       static_cast<double>(dimension));
-      for (int k = 0;; ++k) {
-        double x = k / 10.0;
-        const bool last = x >= x_max - 1e-12;
-        if (last) x = std::max(x_max, 0.0);
-        const double b = static_cast<double>(dimension) * std::pow(10.0, x) * (1.0 + 1e-12);
-        const auto n =
-            std::upper_bound(solved.begin(), solved.end(), b,
-                             [](double v, std::uint64_t e) { return v < static_cast<double>(e); }) -
-            solved.begin();
-        c.x.push_back(x);
-        c.fraction.push_back(static_cast<double>(n) / static_cast<double>(trials));
-        if (last) break;
-      }
+      EcdfCurve r = c;
+      r.trials = simulated_trials;
+      fill_curve(c, solved, x_max);
+      fill_curve(r, simulated, x_max + kRestartDecades);
       out.ecdf.push_back(std::move(c));
+      out.ecdf_restarts.push_back(std::move(r));
     }
   }
   return out;
@@ -283,16 +312,18 @@ std::vector<ErtRow> read_ert_csv(const std::string& text) {
 
 nlohmann::json to_json(const Statistics& s) {
   using optim::json_number;
-  nlohmann::json ecdf = nlohmann::json::array(), fixed = nlohmann::json::array(),
-                 ert = nlohmann::json::array();
-  for (const auto& c : s.ecdf)
-    ecdf.push_back({{"optimizer", c.optimizer},
-                    {"suite", c.suite},
-                    {"dimension", c.dimension},
-                    {"group", c.group},
-                    {"trials", c.trials},
-                    {"x_log10_evaluations_per_dim", c.x},
-                    {"fraction", c.fraction}});
+  nlohmann::json ecdf = nlohmann::json::array(), restarts = nlohmann::json::array(),
+                 fixed = nlohmann::json::array(), ert = nlohmann::json::array();
+  for (const auto* curves : {&s.ecdf, &s.ecdf_restarts})
+    for (const auto& c : *curves)
+      (curves == &s.ecdf ? ecdf : restarts)
+          .push_back({{"optimizer", c.optimizer},
+                      {"suite", c.suite},
+                      {"dimension", c.dimension},
+                      {"group", c.group},
+                      {"trials", c.trials},
+                      {"x_log10_evaluations_per_dim", c.x},
+                      {"fraction", c.fraction}});
   for (const auto& f : s.fixed_budget) {
     nlohmann::json m = nlohmann::json::array();
     for (double v : f.median_delta_f) m.push_back(json_number(v));
@@ -323,6 +354,13 @@ nlohmann::json to_json(const Statistics& s) {
           {"ecdf_definition",
            "fraction of (function, target, run) triples whose target was hit within D * 10^x evaluations"},
           {"ecdf", ecdf},
+          {"ecdf_simulated_restarts_definition",
+           "COCO's simulated restarts (Hansen et al., COCO: Performance Assessment, arXiv:1605.03560): per "
+           "(function, target) a multiple of the runs of simulated runtimes, each the evaluations of runs "
+           "picked uniformly with replacement (the first derandomized) until one reached the target, that "
+           "run's evaluations to the target last; fraction of (function, target, simulated runtime) triples "
+           "within D * 10^x evaluations, x up to 100 times the budget"},
+          {"ecdf_simulated_restarts", restarts},
           {"fixed_budget", fixed},
           {"ert", ert}};
 }

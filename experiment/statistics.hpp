@@ -7,9 +7,12 @@
 //     {10^(2−k/5)}: ERT over the runs (instances) with a percentile-bootstrap interval (ert.hpp);
 //   - runtime ECDFs: per optimizer, dimension and bbob function group (and all functions), the fraction of
 //     (function, target, run) triples whose target was hit within b evaluations, against
-//     x = log10(b / D) on a grid of 1/10 decade (COCO's pprldmany counts (function, target) pairs with
-//     bootstrapped simulated restarts; with one run per instance and no restarts this is the same average
-//     of each pair's empirical success fraction, without the simulated part beyond the budget);
+//     x = log10(b / D) on a grid of 1/10 decade, up to the budget;
+//   - the same ECDFs with COCO's simulated restarts (pprldmany; simulated_restarts.hpp): per (function,
+//     target) `restart_samples` simulated runtimes drawn from the instances' runs, so the curves go on
+//     past the budget (to 100 times it) as a restarted optimiser would; below the budget they differ
+//     from the plain ECDF only where runs failed (a failed first pick restarts instead of counting as
+//     never reaching the target);
 //   - the fixed-budget view: per (optimizer, suite, function, dimension) the median over runs of the best
 //     Δf reached within b = D·{1, 2, 5}·10^k evaluations, up to the budget.
 
@@ -27,6 +30,8 @@ struct StatisticsOptions {
   unsigned resamples = 1000;  ///< bootstrap resamples per (optimizer, problem); >= 1
   std::uint64_t seed = 1;     ///< bootstrap seed (mixed with the problem's key)
   double confidence = 0.95;   ///< interval level, in (0, 1)
+  /// simulated runtimes per (function, target) for the restart ECDFs, rounded up to a multiple of the runs
+  std::size_t restart_samples = 100;
 };
 
 /// One row of ert.csv.
@@ -60,6 +65,7 @@ struct FixedBudgetRow {
 struct Statistics {
   std::vector<ErtRow> ert;
   std::vector<EcdfCurve> ecdf;
+  std::vector<EcdfCurve> ecdf_restarts;  ///< with simulated restarts; trials = (function, target, sample)
   std::vector<FixedBudgetRow> fixed_budget;
   std::vector<std::string> references;  ///< one sentence per suite saying what f_ref is
 };

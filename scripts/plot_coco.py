@@ -3,7 +3,9 @@
 
 - ecdf_D<D>.png: runtime ECDFs, one panel per bbob function group (f1-5 ... f20-24) and one over all
   functions: the fraction of (function, target, run) triples reached within D * 10^x evaluations against
-  x = log10(evaluations / D), one curve per optimiser (COCO's pprldmany view, without simulated restarts).
+  x = log10(evaluations / D), one curve per optimiser, up to the budget (a dotted line marks it).
+- ecdf_restarts_D<D>.png: the same with COCO's simulated restarts (pprldmany's view): curves go on past the
+  budget to 100 times it, as a restarted optimiser would (statistics.json "ecdf_simulated_restarts").
 - ert_vs_dim_<target>.png: ERT / D against D (log-log) per function at the targets 1e-8 and 1e-2, one line
   per optimiser; a missing point is a (function, D) where no run reached the target.
 
@@ -38,15 +40,17 @@ def styles(optimizers):
     return out
 
 
-def plot_ecdfs(data, outdir, style):
+def plot_ecdfs(data, outdir, style, field="ecdf", prefix="ecdf", what="runtime ECDFs"):
     written = []
     suites_dims = []
-    for c in data["ecdf"]:
+    for c in data.get(field, []):
         key = (c["suite"], c["dimension"])
         if key not in suites_dims:
             suites_dims.append(key)
     for suite, dim in suites_dims:
-        curves = [c for c in data["ecdf"] if c["suite"] == suite and c["dimension"] == dim]
+        curves = [c for c in data[field] if c["suite"] == suite and c["dimension"] == dim]
+        budget_x = max(max(c["x_log10_evaluations_per_dim"]) for c in data["ecdf"]
+                       if c["suite"] == suite and c["dimension"] == dim)
         groups = [g for g in GROUPS if any(c["group"] == g for c in curves)]
         cols = 3 if len(groups) > 1 else 1
         rows = math.ceil(len(groups) / cols)
@@ -57,18 +61,21 @@ def plot_ecdfs(data, outdir, style):
                     continue
                 ax.step(c["x_log10_evaluations_per_dim"], c["fraction"], where="post", label=c["optimizer"],
                         **style[c["optimizer"]])
+            if field != "ecdf":
+                ax.axvline(budget_x, color="0.5", linestyle=":", linewidth=1)
             ax.set_ylim(-0.02, 1.02)
             ax.set_xlabel("log10(evaluations / D)")
-            ax.set_ylabel("fraction of (function, target, run)")
+            ax.set_ylabel("fraction of (function, target, run)" if field == "ecdf"
+                          else "fraction of (function, target, simulated run)", fontsize="small")
             ax.set_title(f"{suite or 'listed'} D={dim}: {GROUP_NAMES.get(g, g)}", fontsize="medium")
             ax.grid(True, alpha=0.3)
         for ax in list(axes.flat)[len(groups):]:
             ax.axis("off")
         handles, labels = axes.flat[0].get_legend_handles_labels()
         fig.legend(handles, labels, loc="lower center", ncol=min(6, len(labels)), fontsize="small")
-        fig.suptitle(f"{data.get('campaign', '')}: runtime ECDFs over COCO's 51 targets, D = {dim}")
+        fig.suptitle(f"{data.get('campaign', '')}: {what} over COCO's 51 targets, D = {dim}")
         fig.tight_layout(rect=(0, 0.04 + 0.025 * math.ceil(len(labels) / 6), 1, 0.97))
-        name = f"ecdf_{suite + '_' if suite and suite != 'bbob' else ''}D{dim}.png"
+        name = f"{prefix}_{suite + '_' if suite and suite != 'bbob' else ''}D{dim}.png"
         path = os.path.join(outdir, name)
         fig.savefig(path, dpi=110)
         plt.close(fig)
@@ -127,6 +134,8 @@ def main(argv):
     optimizers = list(dict.fromkeys(c["optimizer"] for c in data["ecdf"]))
     style = styles(optimizers)
     written = plot_ecdfs(data, outdir, style)
+    written += plot_ecdfs(data, outdir, style, "ecdf_simulated_restarts", "ecdf_restarts",
+                          "runtime ECDFs with simulated restarts (dotted: the budget)")
     for t in (1e-8, 1e-2):
         written += plot_ert_vs_dim(data, outdir, style, t)
     for w in written:
