@@ -37,7 +37,10 @@ std::string header_line(double f_opt) {
 
 std::string row(std::uint64_t evaluations, double best_delta, double f, double best_f) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%lu %lu %+10.9e %+10.9e %+10.9e\n", static_cast<unsigned long>(evaluations),
+  // Δf with 17 significant digits (COCO's logger writes %+10.9e): cocopp reads the printed Δf, and 10 digits
+  // can round a value just above a target onto it (bbob f5, whose Δf on the box boundary is 10 + a few
+  // ulp, printed 1.000000000e+01: cocopp counted a hit that never happened)
+  std::snprintf(buf, sizeof buf, "%lu %lu %+.16e %+10.9e %+10.9e\n", static_cast<unsigned long>(evaluations),
                 0ul, best_delta, logged(f), logged(best_f));
   return buf;
 }

@@ -8,7 +8,7 @@
 //       data_f<F>/bbobexp_f<F>_DIM<D>_i<I1>.dat, <instance>:<evaluations>|<final Δf %.1e>, ...
 //   data_f<F>/bbobexp_f<F>_DIM<D>_i<I1>.dat   per run a header line "% f evaluations | g evaluations |
 //       best noise-free fitness - Fopt (<f_opt %13.12e>) + sum g_i+ | measured fitness | best measured
-//       fitness or single-digit g-values | x1 | x2...", then "%lu %lu %+10.9e %+10.9e %+10.9e" rows
+//       fitness or single-digit g-values | x1 | x2...", then "%lu %lu %+.16e %+10.9e %+10.9e" rows
 //       (evaluations, 0 constraint evaluations, best Δf, measured f, best f) at the target triggers
 //       (run_history.hpp); .tdat the same at the evaluation triggers and the last evaluation; .rdat the
 //       header lines only (no restarts).

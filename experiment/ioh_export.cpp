@@ -45,12 +45,12 @@ std::vector<std::string> write_ioh(const std::vector<RunHistory>& runs, const st
           dat += "evaluations raw_y\n";
           char buf[64];
           for (const Step& s : h->steps) {
-            std::snprintf(buf, sizeof buf, "%lu %.10e\n", static_cast<unsigned long>(s.evaluation),
+            std::snprintf(buf, sizeof buf, "%lu %.16e\n", static_cast<unsigned long>(s.evaluation),
                           s.best_f - fopt);
             dat += buf;
           }
           if (h->steps.empty() || h->steps.back().evaluation < h->evaluations) {  // the closing row
-            std::snprintf(buf, sizeof buf, "%lu %.10e\n", static_cast<unsigned long>(h->evaluations),
+            std::snprintf(buf, sizeof buf, "%lu %.16e\n", static_cast<unsigned long>(h->evaluations),
                           h->best_f - fopt);
             dat += buf;
           }

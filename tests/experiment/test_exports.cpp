@@ -124,7 +124,7 @@ TEST_F(Exports, CocoFilesFollowTheLoggersLayout) {
     const std::regex header(
         R"(^% f evaluations \| g evaluations \| best noise-free fitness - Fopt \([0-9]\.[0-9]{12}e\+01\) \+ sum g_i\+ \| measured fitness \| best measured fitness or single-digit g-values \| x1 \| x2\.\.\.$)");
     const std::regex row(
-        R"(^\d+ 0 [-+]\d\.\d{9}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2}$)");
+        R"(^\d+ 0 [-+]\d\.\d{16}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2}$)");
     std::size_t headers = 0, rows = 0;
     for (const auto& l : lines) {
       if (l[0] == '%') {
@@ -179,7 +179,7 @@ TEST_F(Exports, IohFilesFollowTheAnalyzersLayout) {
   ASSERT_FALSE(dat.empty());
   EXPECT_EQ(dat[0], "evaluations raw_y");
   std::size_t headers = 0;
-  const std::regex row(R"(^\d+ \d\.\d{10}e[-+]\d{2}$)");
+  const std::regex row(R"(^\d+ \d\.\d{16}e[-+]\d{2}$)");
   for (const auto& l : dat) {
     if (l == "evaluations raw_y")
       ++headers;
