@@ -124,7 +124,7 @@ TEST_F(Exports, CocoFilesFollowTheLoggersLayout) {
     const std::regex header(
         R"(^% f evaluations \| g evaluations \| best noise-free fitness - Fopt \([0-9]\.[0-9]{12}e\+01\) \+ sum g_i\+ \| measured fitness \| best measured fitness or single-digit g-values \| x1 \| x2\.\.\.$)");
     const std::regex row(
-        R"(^\d+ 0 [-+]\d\.\d{9}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2}$)");
+        R"(^\d+ 0 [-+]\d\.\d{16}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2} [-+]\d\.\d{9}e[-+]\d{2}$)");
     std::size_t headers = 0, rows = 0;
     for (const auto& l : lines) {
       if (l[0] == '%') {
@@ -179,7 +179,7 @@ TEST_F(Exports, IohFilesFollowTheAnalyzersLayout) {
   ASSERT_FALSE(dat.empty());
   EXPECT_EQ(dat[0], "evaluations raw_y");
   std::size_t headers = 0;
-  const std::regex row(R"(^\d+ \d\.\d{10}e[-+]\d{2}$)");
+  const std::regex row(R"(^\d+ \d\.\d{16}e[-+]\d{2}$)");
   for (const auto& l : dat) {
     if (l == "evaluations raw_y")
       ++headers;
@@ -187,6 +187,16 @@ TEST_F(Exports, IohFilesFollowTheAnalyzersLayout) {
       EXPECT_TRUE(std::regex_match(l, row)) << l;
   }
   EXPECT_EQ(headers, 3u);
+  // each run ends with a row at its last evaluation (IOHanalyzer's maxRT is the largest count in the file)
+  std::vector<std::uint64_t> last_rows;
+  for (const auto& l : dat)
+    if (l == "evaluations raw_y")
+      last_rows.push_back(0);
+    else
+      last_rows.back() = std::stoull(l.substr(0, l.find(' ')));
+  ASSERT_EQ(last_rows.size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r)
+    EXPECT_EQ(last_rows[r], meta["scenarios"][1]["runs"][r]["evals"].get<std::uint64_t>()) << "run " << r;
 }
 
 TEST_F(Exports, IohRoundTripGivesTheSameErt) {
