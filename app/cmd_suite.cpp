@@ -1,8 +1,8 @@
-// tmdopt suite CAMPAIGN [--threads N] — optimisers × problems × seeds, or × a suite's instances, under one
-// budget (optim/campaign.hpp, experiment/campaign_runner.hpp); writes one JSON per run, summary.json,
-// comparison.md, ert.csv, statistics.json (and ecdf.json/csv with a single target, coco/ and ioh/ with
-// "export") under the campaign's "out" directory, and the PNGs through scripts/plot_ecdf.py and
-// scripts/plot_coco.py when /usr/bin/python3 has matplotlib.
+// tmdopt suite CAMPAIGN [--threads N] [--overwrite] [--no-plots] — optimisers × problems × seeds, or × a
+// suite's instances, under one budget (optim/campaign.hpp, experiment/campaign_runner.hpp); writes one JSON
+// per run, summary.json, comparison.md, ert.csv, statistics.json (and ecdf.json/csv with a single target,
+// coco/ and ioh/ with "export") under the campaign's "out" directory, and the PNGs through
+// scripts/plot_ecdf.py and scripts/plot_coco.py when /usr/bin/python3 has matplotlib (not with --no-plots).
 // CAMPAIGN is a path or the name of a shipped campaign (configs/campaigns/<name>.json).
 #include <cstdlib>
 #include <filesystem>
@@ -57,7 +57,8 @@ std::uint64_t failed_evaluations(const std::vector<optim::RunSummary>& runs) {
   return n;
 }
 
-void run_suite(const std::string& campaign_file, const std::string& threads_text, bool overwrite) {
+void run_suite(const std::string& campaign_file, const std::string& threads_text, bool overwrite,
+               bool plots) {
   const optim::Campaign campaign = optim::Campaign::from_json(vbtmd::load_config(campaign_file, "campaigns"));
   unsigned threads = 0;
   if (!threads_text.empty()) {
@@ -88,6 +89,7 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
   if (!report.exported.empty()) std::cout << ", " << report.exported.size() << " exported files";
   std::cout << "\n";
   out_dir.finish({{"runs", report.runs.size()}, {"failed_evaluations", failed_evaluations(report.runs)}});
+  if (!plots) return;
   if (!report.ecdf_json_path.empty())
     plot("plot_ecdf.py", report.ecdf_json_path,
          (fs::path(report.ecdf_json_path).parent_path() / "ecdf.png").string());
@@ -106,7 +108,10 @@ void add_suite_command(CLI::App& app) {
   auto overwrite = std::make_shared<bool>(false);
   cmd->add_flag("--overwrite", *overwrite,
                 "replace the results of a different campaign in the output folder (its runs/ files go)");
-  cmd->callback([file, threads, overwrite] { run_suite(*file, *threads, *overwrite); });
+  auto no_plots = std::make_shared<bool>(false);
+  cmd->add_flag("--no-plots", *no_plots,
+                "skip scripts/plot_ecdf.py and scripts/plot_coco.py (the data is written)");
+  cmd->callback([file, threads, overwrite, no_plots] { run_suite(*file, *threads, *overwrite, !*no_plots); });
 }
 
 }  // namespace tmdopt::app
