@@ -15,6 +15,9 @@ void print_entries(const char* title, const optim::Registry<T>& registry) {
     std::cout << "  " << e.name << " — " << e.summary << "\n";
     for (const auto& o : e.options)
       std::cout << "      " << o.key << " (" << o.type << ", default " << o.default_value.dump()
+                << (o.max && *o.max < optim::kUnlimitedCount
+                        ? ", at most " + optim::detail::format_limit(*o.max)
+                        : "")
                 << "): " << o.doc << "\n";
   }
 }

@@ -40,7 +40,8 @@ const OptionTable<DycorsOptions>& option_table() {
         "relative decrease of the run's best value that counts as a success; >= 0"},
        {"horizon", &DycorsOptions::horizon,
         "evaluations after the design over which the perturbation probability falls to one coordinate; "
-        "0 = 100 d"},
+        "0 = 100 d",
+        kUnlimitedCount},
        {"min_distance", &DycorsOptions::min_distance,
         "candidates closer than this to an evaluated point (unit cube, Euclidean) are not proposed; > 0"},
        {"restart", &DycorsOptions::restart,
@@ -50,7 +51,8 @@ const OptionTable<DycorsOptions>& option_table() {
        {"median_cap", &DycorsOptions::median_cap,
         "replace values above the median by the median before fitting (Regis & Shoemaker 2007)"},
        {"max_evaluations", &DycorsOptions::max_evaluations,
-        "own limit on points asked (then 'completed'); 0 = until the harness budget stops the run"}});
+        "own limit on points asked (then 'completed'); 0 = until the harness budget stops the run",
+        kUnlimitedCount}});
   return table;
 }
 

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "optim/options.hpp"
+
 namespace tmdopt::optim {
 
 namespace {
 constexpr std::uint64_t kSaturated = std::numeric_limits<std::uint64_t>::max();
-constexpr double kMaxPointsPerAxis = 1e9;
+constexpr double kMaxPointsPerAxis = kMaxCountOption;  // the option tables' limit (options.hpp)
 
 std::uint64_t saturating_product(const std::vector<std::size_t>& factors) {
   std::uint64_t p = 1;
@@ -38,7 +40,7 @@ void validate_points_option(const std::string& owner, const std::string& key,
   if (points.empty()) throw InvalidOption(owner + ": option '" + key + "' must not be empty");
   for (double p : points) {
     if (!(p >= 2) || p > kMaxPointsPerAxis || p != std::floor(p))
-      throw InvalidOption(owner + ": option '" + key + "' must hold integers in [2, 1e9], got " +
+      throw InvalidOption(owner + ": option '" + key + "' must hold integers in [2, 1000000], got " +
                           format_number(p));
   }
 }

@@ -7,9 +7,11 @@ const OptionTable<GridOptions>& grid_option_table() {
       "grid",
       {{"points", &GridOptions::points,
         "grid points per variable, endpoints included: one integer >= 2 for all variables or one per "
-        "variable"},
+        "variable",
+        kMaxCountOption},
        {"batch", &GridOptions::batch, "points per block (one block = one batch for the harness), >= 1"},
-       {"max_points", &GridOptions::max_points, "refuse grids with more points than this, >= 1"}});
+       {"max_points", &GridOptions::max_points, "refuse grids with more points than this, >= 1",
+        kUnlimitedCount}});
   return table;
 }
 

@@ -65,7 +65,8 @@ OptionTable<NloptOptions> nlopt_option_table(const NloptAlgorithm& algorithm) {
   }
   fields.push_back({"maxeval", &O::maxeval,
                     "NLopt's own evaluation limit (termination max_iterations); 0 = none, the harness budget "
-                    "stops the run"});
+                    "stops the run",
+                    kUnlimitedCount});
   if (algorithm.local || algorithm.needs_local)
     fields.push_back({"initial_step", &O::initial_step,
                       "initial step as a fraction of each variable's box width, in (0, 0.5]; 0 = NLopt's "

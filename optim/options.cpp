@@ -1,5 +1,8 @@
 #include "optim/options.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 #include "base/json_text.hpp"
 
 namespace tmdopt::optim {
@@ -16,6 +19,29 @@ void throw_unknown_key(const std::string& owner, const std::string& key,
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
   throw InvalidOption(owner + ": unknown option '" + base::echo_text(key) +
                       "' (known: " + (list.empty() ? "none" : list) + ")");
+}
+std::string format_limit(double max) {
+  if (max == std::floor(max) && max >= 0 && max < 9.2e18)
+    return std::to_string(static_cast<std::uint64_t>(max));
+  return format_number(max);
+}
+
+void check_limit(const std::string& owner, const std::string& key, const nlohmann::json& v, double max,
+                 bool symmetric) {
+  const auto check_one = [&](const nlohmann::json& e) {
+    if (!e.is_number()) return;  // the type check that follows names it
+    const double x = e.get<double>();
+    if (x <= max && (!symmetric || x >= -max)) return;
+    const std::string limit = format_limit(max);
+    throw InvalidOption(owner + ": option '" + base::echo_text(key) + "' = " + base::echo(v) + " is " +
+                        (x > max ? "above its limit " : "below its limit -") + limit +
+                        " (a count this large would exhaust memory or time before the first result)");
+  };
+  if (v.is_array()) {
+    for (const auto& e : v) check_one(e);
+  } else {
+    check_one(v);
+  }
 }
 }  // namespace detail
 

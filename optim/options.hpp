@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -33,6 +35,16 @@ struct Spec {
   std::string to_string() const;
 };
 
+/// Largest value of an integer option whose field names no other (OptionField::max). Every integer option
+/// of an optimiser or a problem is a count — individuals, points, generations, samples, a batch, a
+/// dimension — and a count sizes memory or work before the first evaluation: `ga:population=10000000000`
+/// ended in std::bad_alloc, `ga:population=100000000` in minutes of drawing points for a budget of 100.
+/// A million of anything is far beyond what any of them needs on this problem class.
+inline constexpr double kMaxCountOption = 1e6;
+/// The limit of integer options that only stop a run (an evaluation, iteration or generation limit, a
+/// restart count): they allocate nothing, so they may be as large as a budget (2^53, exact in a double).
+inline constexpr double kUnlimitedCount = 9007199254740992.0;
+
 /// One documented option of a struct Opts.
 template <class Opts>
 struct OptionField {
@@ -42,6 +54,9 @@ struct OptionField {
   std::string key;  ///< public name, e.g. "eta"
   Member member;    ///< the field it sets
   std::string doc;  ///< what it does, with its unit and range
+  /// Largest value accepted (for an array: of each entry), checked by OptionTable::apply before the value
+  /// is stored; unset: kMaxCountOption for integer options (int: also >= −kMaxCountOption), none for reals.
+  std::optional<double> max = std::nullopt;
 };
 
 /// Description of one option for listings: key, type, default (as JSON), documentation.
@@ -50,6 +65,7 @@ struct OptionInfo {
   std::string type;
   nlohmann::json default_value;
   std::string doc;
+  std::optional<double> max = std::nullopt;  ///< the largest value accepted, if any (OptionField::max)
 };
 
 namespace detail {
@@ -57,6 +73,12 @@ namespace detail {
                                   const std::string& expected);
 [[noreturn]] void throw_unknown_key(const std::string& owner, const std::string& key,
                                     const std::vector<std::string>& known);
+/// A limit as printed in messages and listings: an integer as one ("1000000"), else the shortest real.
+std::string format_limit(double max);
+/// Throws InvalidOption "<owner>: option '<key>' = <value> is above its limit <max> (...)" when a number
+/// of `v` (itself, or an entry of an array) is larger than `max` (or, `symmetric`, below −max).
+void check_limit(const std::string& owner, const std::string& key, const nlohmann::json& v, double max,
+                 bool symmetric);
 }  // namespace detail
 
 /// Binds the fields of Opts to their public names.
@@ -76,7 +98,12 @@ class OptionTable {
       const nlohmann::json& value = item.value();
       const OptionField<Opts>* field = find(key);
       if (field == nullptr) detail::throw_unknown_key(owner_, key, keys());
-      std::visit([&](auto member) { assign(opts.*member, key, value); }, field->member);
+      std::visit(
+          [&](auto member) {
+            check_limit(*field, opts.*member, value);
+            assign(opts.*member, key, value);
+          },
+          field->member);
     }
   }
 
@@ -88,7 +115,12 @@ class OptionTable {
     std::vector<OptionInfo> out;
     for (const auto& f : fields_) {
       OptionInfo info{f.key, "", nullptr, f.doc};
-      std::visit([&](auto member) { describe_value((*defaults).*member, info); }, f.member);
+      std::visit(
+          [&](auto member) {
+            describe_value((*defaults).*member, info);
+            info.max = limit_of<std::remove_cvref_t<decltype((*defaults).*member)>>(f);
+          },
+          f.member);
       out.push_back(std::move(info));
     }
     return out;
@@ -112,6 +144,21 @@ class OptionTable {
     for (const auto& f : fields_)
       if (f.key == key) return &f;
     return nullptr;
+  }
+  /// The largest value a field of type T accepts (OptionField::max), if any.
+  template <class T>
+  static std::optional<double> limit_of(const OptionField<Opts>& f) {
+    if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::size_t>)
+      return f.max.value_or(kMaxCountOption);
+    else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::vector<double>>)
+      return f.max;
+    else
+      return std::nullopt;
+  }
+  template <class T>
+  void check_limit(const OptionField<Opts>& f, const T&, const nlohmann::json& v) const {
+    if (const std::optional<double> max = limit_of<T>(f))
+      detail::check_limit(owner_, f.key, v, *max, std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>);
   }
   void assign(double& dst, const std::string& key, const nlohmann::json& v) const {
     if (!v.is_number()) detail::throw_bad_value(owner_, key, v, "a number");

@@ -33,7 +33,7 @@ const OptionTable<PatternSearchOptions>& pattern_search_option_table() {
               {"eps", &PatternSearchOptions::eps,
                "stop when every step < eps (absolute, variables' units) after a failed exploration, > 0"},
               {"max_iterations", &PatternSearchOptions::max_iterations,
-               "limit on exploratory moves (sweeps over all coordinates); 0 = no limit"}});
+               "limit on exploratory moves (sweeps over all coordinates); 0 = no limit", kUnlimitedCount}});
   return table;
 }
 

@@ -10,11 +10,11 @@ constexpr const char* kName = "random";
 /// Public names of the options (spec strings, JSON, `tmdopt list`).
 const OptionTable<RandomSearchOptions>& option_table() {
   static const OptionTable<RandomSearchOptions> table(
-      kName,
-      {{"batch_size", &RandomSearchOptions::batch_size,
-        "points drawn per batch (evaluated together, in parallel when threads > 1); >= 1"},
-       {"max_evaluations", &RandomSearchOptions::max_evaluations,
-        "own limit on points sampled (then 'completed'); 0 = until the harness budget stops the run"}});
+      kName, {{"batch_size", &RandomSearchOptions::batch_size,
+               "points drawn per batch (evaluated together, in parallel when threads > 1); >= 1"},
+              {"max_evaluations", &RandomSearchOptions::max_evaluations,
+               "own limit on points sampled (then 'completed'); 0 = until the harness budget stops the run",
+               kUnlimitedCount}});
   return table;
 }
 }  // namespace

@@ -24,7 +24,7 @@ const OptionTable<RestartOptions>& option_table() {
         "Hansen 2009) or random (same options, new seed and start)"},
        {"pop_factor", &RestartOptions::pop_factor, "ipop/bipop: population factor per large restart; > 1"},
        {"max_restarts", &RestartOptions::max_restarts,
-        "restarts after the first run; 0 = until the harness budget ends the run"},
+        "restarts after the first run; 0 = until the harness budget ends the run", kUnlimitedCount},
        {"random_start", &RestartOptions::random_start,
         "each restart after the first starts from a new uniform point in the box; false keeps the start"}});
   return table;

@@ -76,7 +76,8 @@ const OptionTable<SweepOptions>& sweep_option_table() {
       {{"order", &SweepOptions::order,
         "variables to sweep in order, by name or index, each at most once; empty = all in index order"},
        {"points", &SweepOptions::points,
-        "grid points per sweep, endpoints included: one integer >= 2 for all variables or one per variable"},
+        "grid points per sweep, endpoints included: one integer >= 2 for all variables or one per variable",
+        kMaxCountOption},
        {"ranges", &SweepOptions::ranges,
         "sweep ranges replacing the box: [lower_0;upper_0;lower_1;upper_1;...], inside the box; empty = box"},
        {"passes", &SweepOptions::passes, "passes through the order, >= 1"}});

@@ -52,7 +52,8 @@ const OptionTable<VapsOptions>& vaps_option_table() {
        {"rho_ref", &VapsOptions::rho_ref,
         "reference in rho = (f(x_k) - rho_ref) / (f(t_n+1) - rho_ref); 0 is the paper's ratio"},
        {"delta_max", &VapsOptions::delta_max, "upper clamp on delta (ours), >= delta"},
-       {"max_iterations", &VapsOptions::max_iterations, "limit on Step-2 cycles; 0 = no limit"}});
+       {"max_iterations", &VapsOptions::max_iterations, "limit on Step-2 cycles; 0 = no limit",
+        kUnlimitedCount}});
   return table;
 }
 

@@ -185,14 +185,16 @@ template <class O>
 OptionField<O> gen_field(std::size_t O::*member) {
   return {"gen", member,
           "generations of the run's one evolve() call; 0 = no limit, the budget or the algorithm's own test "
-          "ends the run (pagmo's default 1 is meant for repeated island evolve() calls)"};
+          "ends the run (pagmo's default 1 is meant for repeated island evolve() calls)",
+          kUnlimitedCount};
 }
 template <class O>
 OptionField<O> scheduled_gen_field(std::size_t O::*member, const std::string& schedule) {
   return {"gen", member,
           "generations; " + schedule +
               " over them; 0 = as many as the evaluation budget left at the start "
-              "allows (pagmo's default is 1)"};
+              "allows (pagmo's default is 1)",
+          kUnlimitedCount};
 }
 template <class O>
 OptionField<O> ftol_field(double O::*member) {
@@ -283,7 +285,8 @@ PagmoEntry compass_search_entry() {
   d.fields = {
       {"max_fevals", &O::max_fevals,
        "pagmo's own evaluation limit; 0 = none, the budget or the range test ends the run (pagmo's default "
-       "1)"},
+       "1)",
+       kUnlimitedCount},
       {"start_range", &O::start_range, "initial step as a fraction of each variable's box width, in (0, 1]"},
       {"stop_range", &O::stop_range, "stop when the step fraction falls below this, in (0, start_range)"},
       {"reduction_coeff", &O::reduction_coeff,
@@ -396,10 +399,11 @@ PagmoEntry gaco_entry() {
       {"q", &O::q, "convergence speed: weight on the best archive solutions; >= 0"},
       {"oracle", &O::oracle, "oracle parameter of the penalty method (acts on constraints only)"},
       {"acc", &O::acc, "accuracy of the penalty method: minimum distance of penalty values; >= 0"},
-      {"threshold", &O::threshold, "generation after which q is set to 0.01; in [1, gen]"},
+      {"threshold", &O::threshold, "generation after which q is set to 0.01; in [1, gen]", kUnlimitedCount},
       {"n_gen_mark", &O::n_gen_mark, "generations over which the kernels' standard deviations shrink; >= 1"},
-      {"impstop", &O::impstop, "stop after this many generations without improvement; >= 1"},
-      {"evalstop", &O::evalstop, "stop after this many evaluations without improvement; >= 1"},
+      {"impstop", &O::impstop, "stop after this many generations without improvement; >= 1", kUnlimitedCount},
+      {"evalstop", &O::evalstop, "stop after this many evaluations without improvement; >= 1",
+       kUnlimitedCount},
       {"focus", &O::focus, "extra greed towards the best solution when sampling; >= 0"}};
   d.validate = [](const O& o, const Checker& c) {
     c.count("ker", o.ker, 1, std::numeric_limits<unsigned>::max());
@@ -596,10 +600,10 @@ PagmoEntry sea_entry() {
   d.summary =
       "pagmo sea: (N+1)-ES simple evolutionary algorithm, one mutated offspring of the best per generation "
       "replacing the worst (P. S. Oliveto, J. He, X. Yao, Int. J. Autom. Comput. 4:281-293, 2007)";
-  d.fields = {
-      population_field<O>(&O::population, ">= 1"),
-      {"gen", &O::gen,
-       "generations, one evaluation each; 0 = no limit, the budget ends the run (pagmo's default 1)"}};
+  d.fields = {population_field<O>(&O::population, ">= 1"),
+              {"gen", &O::gen,
+               "generations, one evaluation each; 0 = no limit, the budget ends the run (pagmo's default 1)",
+               kUnlimitedCount}};
   d.validate = [](const O&, const Checker&) {};
   d.population = [](const O& o, std::size_t) { return o.population; };
   d.min_population = [](const O&) { return std::size_t{1}; };

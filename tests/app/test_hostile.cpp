@@ -237,6 +237,40 @@ std::vector<HostileCase> hostile_cases() {
        },
        2,
        {"comparison.methods[0].spec", "no_such_optimizer"}},
+      // Size options of any optimiser or problem are refused before anything is allocated (was
+      // std::bad_alloc for ga, minutes of drawing points for random and dycors).
+      {"ga:population=10000000000",
+       [=] {
+         return std::vector<std::string>{
+             "optimize", "--problem", "sphere", "--optimizer",  "ga:population=10000000000",
+             "--budget", "100",       "--out",  never_written()};
+       },
+       2,
+       {"ga: option 'population' = 10000000000", "above its limit 1000000"}},
+      {"random:batch_size=100000000",
+       [=] {
+         return std::vector<std::string>{
+             "optimize", "--problem", "sphere", "--optimizer",  "random:batch_size=100000000",
+             "--budget", "100",       "--out",  never_written()};
+       },
+       2,
+       {"random: option 'batch_size' = 100000000", "above its limit 1000000"}},
+      {"dycors:initial_points=1000000000",
+       [=] {
+         return std::vector<std::string>{
+             "optimize", "--problem", "sphere", "--optimizer",  "dycors:initial_points=1000000000",
+             "--budget", "100",       "--out",  never_written()};
+       },
+       2,
+       {"dycors: option 'initial_points' = 1000000000", "above its limit 1000000"}},
+      {"sweep:points=[3;100000000] (a grid count given as a real)",
+       [=] {
+         return std::vector<std::string>{
+             "optimize", "--problem", "sphere", "--optimizer",  "sweep:points=[3;100000000]",
+             "--budget", "100",       "--out",  never_written()};
+       },
+       2,
+       {"sweep: option 'points' = [3,100000000]", "above its limit 1000000"}},
       {"a dangling symlink at --out",
        [=] {
          const fs::path link = scratch_dir() / "dangling.json";
@@ -340,14 +374,16 @@ TEST(Hostile, AnOutputFolderIsOwnedByOneConfigurationAndOneRun) {
   fs::remove_all(dir);
   const std::string a = write_config("campaign_a.json", tiny_campaign(dir, 20));
   const std::string b = write_config("campaign_b.json", tiny_campaign(dir, 30));
-  const CliRun first = run_tmdopt({"suite", a});
+  // --no-plots: ownership does not depend on the plots, which took 24-50 s of this test (matplotlib).
+  const CliRun first = run_tmdopt({"suite", a, "--no-plots"});
   ASSERT_EQ(first.exit_code, 0) << describe({"suite", a}, first);
   EXPECT_EQ(nlohmann::json::parse(read_text(fs::path(dir) / "manifest.json"))["state"], "complete");
-  // (The same configuration may rerun there: tests/optim/test_output_safety.cpp; each suite here plots.)
-  const CliRun other = run_tmdopt({"suite", b});
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "ecdf.png"));
+  // (The same configuration may rerun there: tests/optim/test_output_safety.cpp.)
+  const CliRun other = run_tmdopt({"suite", b, "--no-plots"});
   EXPECT_EQ(other.exit_code, 2) << describe({"suite", b}, other);
   EXPECT_NE(other.err.find("--overwrite"), std::string::npos) << describe({"suite", b}, other);
-  EXPECT_EQ(run_tmdopt({"suite", b, "--overwrite"}).exit_code, 0);
+  EXPECT_EQ(run_tmdopt({"suite", b, "--overwrite", "--no-plots"}).exit_code, 0);
   const nlohmann::json summary = nlohmann::json::parse(read_text(fs::path(dir) / "summary.json"));
   EXPECT_EQ(summary["runs"][0]["evaluations"], 30);
   EXPECT_EQ(summary["runs"][0]["failed_evaluations"], 0);
@@ -357,7 +393,7 @@ TEST(Hostile, AnOutputFolderIsOwnedByOneConfigurationAndOneRun) {
   const int fd = ::open((fs::path(dir) / ".tmdopt.lock").c_str(), O_RDWR);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
-  const CliRun locked = run_tmdopt({"suite", b});
+  const CliRun locked = run_tmdopt({"suite", b, "--no-plots"});
   EXPECT_EQ(locked.exit_code, 2) << describe({"suite", b}, locked);
   EXPECT_NE(locked.err.find("in use by another tmdopt run"), std::string::npos)
       << describe({"suite", b}, locked);

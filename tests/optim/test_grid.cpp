@@ -129,7 +129,7 @@ void expect_invalid(const std::string& spec, const std::string& needle) {
 }
 
 TEST(GridSearch, InvalidOptionsNameTheOptionAndValue) {
-  expect_invalid("grid:points=1", "'points' must hold integers in [2, 1e9], got 1");
+  expect_invalid("grid:points=1", "'points' must hold integers in [2, 1000000], got 1");
   expect_invalid("grid:points=[3;2.5]", "got 2.5");
   expect_invalid("grid:batch=0", "'batch' must be >= 1, got 0");
   expect_invalid("grid:max_points=0", "'max_points' must be >= 1, got 0");

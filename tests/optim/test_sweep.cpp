@@ -153,7 +153,7 @@ void expect_invalid(const std::function<void()>& make, const std::string& needle
 
 TEST(SweepSearch, InvalidOptionsNameTheOptionAndValue) {
   const auto& reg = optimizer_registry();
-  expect_invalid([&] { reg.create("sweep:points=1"); }, "'points' must hold integers in [2, 1e9], got 1");
+  expect_invalid([&] { reg.create("sweep:points=1"); }, "'points' must hold integers in [2, 1000000], got 1");
   expect_invalid([&] { reg.create("sweep:passes=0"); }, "'passes' must be >= 1, got 0");
   expect_invalid([&] { reg.create("sweep:ranges=[0;1;2]"); }, "'ranges' must hold lower/upper pairs, got 3");
   expect_invalid([&] { reg.create("sweep:ranges=[1;0]"); }, "got [1, 0]");
