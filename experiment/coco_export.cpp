@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "experiment/strict_data.hpp"
 #include "optim/campaign.hpp"
 #include "optim/json_io.hpp"
 #include "optim/types.hpp"
@@ -68,19 +69,23 @@ std::vector<std::vector<std::vector<double>>> data_runs(const fs::path& p) {
     std::istringstream fields(line);
     std::vector<double> r;
     std::string t;
-    while (fields >> t) {
-      try {
-        r.push_back(std::stod(t));
-      } catch (const std::exception&) {
-        throw optim::InvalidInput("coco: " + p.string() + ":" + std::to_string(n) + ": '" + t +
-                                  "' is not a number");
-      }
-    }
+    while (fields >> t) r.push_back(data_real(t, "coco: " + p.string() + ":" + std::to_string(n)));
     if (r.size() < 5)
       throw optim::InvalidInput("coco: " + p.string() + ":" + std::to_string(n) + ": fewer than 5 columns");
     runs.back().push_back(std::move(r));
   }
   return runs;
+}
+
+/// Largest count read back (evaluations, instances): exact in a double.
+constexpr double kMaxDataCount = 9007199254740992.0;
+
+/// A data row's evaluation count (column 1): a whole number in [0, 2^53], not a real cast blindly.
+std::uint64_t evaluations_of(double v, const fs::path& p) {
+  if (!(v >= 0 && v <= kMaxDataCount && v == std::floor(v)))
+    throw optim::InvalidInput("coco: " + p.string() + ": evaluation count " + optim::format_number(v) +
+                              " is not a whole number in [0, 2^53]");
+  return static_cast<std::uint64_t>(v);
 }
 }  // namespace
 
@@ -159,9 +164,10 @@ std::vector<RunHistory> read_coco(const std::string& algorithm_dir) {
       if (line.empty() || line[0] == '%') continue;
       std::smatch m;
       if (std::regex_search(line, m, header_re)) {
-        f = std::stoi(m[1]);
-        d = std::stoul(m[2]);
+        f = static_cast<int>(data_count(m[1], where + ": funcId", 1e6));
+        d = data_count(m[2], where + ": DIM", 1e6);
         alg = m[3];
+        if (f == 0) throw optim::InvalidInput("coco: " + where + ": funcId 0 (functions count from 1)");
         continue;
       }
       if (f == 0) throw optim::InvalidInput("coco: " + where + ": data line before a header line");
@@ -169,9 +175,9 @@ std::vector<RunHistory> read_coco(const std::string& algorithm_dir) {
       std::stringstream items(line);
       std::string item;
       while (std::getline(items, item, ',')) parts.push_back(item);
-      const fs::path dat = info.parent_path() / parts.at(0);
-      fs::path tdat = dat;
-      tdat.replace_extension(".tdat");
+      const fs::path dat = data_file_in(info.parent_path(), parts.at(0), "coco: " + where);
+      const fs::path tdat = data_file_in(
+          info.parent_path(), fs::path(parts.at(0)).replace_extension(".tdat").string(), "coco: " + where);
       const auto dat_runs = data_runs(dat);
       const auto tdat_runs = data_runs(tdat);
       if (dat_runs.size() != parts.size() - 1 || tdat_runs.size() != parts.size() - 1)
@@ -188,15 +194,15 @@ std::vector<RunHistory> read_coco(const std::string& algorithm_dir) {
         h.function = std::to_string(f);
         h.function_id = f;
         h.dimension = d;
-        h.instance = std::stoull(e[1]);
-        h.evaluations = std::stoull(e[2]);
+        h.instance = data_count(e[1], "coco: " + where + ": instance", kMaxDataCount);
+        h.evaluations = data_count(e[2], "coco: " + where + ": evaluations", kMaxDataCount);
         h.budget = h.evaluations;
         h.f_opt = 0.0;
-        for (const auto& row : dat_runs[r - 1])
-          h.steps.push_back({static_cast<std::uint64_t>(row[0]), row[2]});
+        for (const auto& row : dat_runs[r - 1]) h.steps.push_back({evaluations_of(row[0], dat), row[2]});
         for (const auto& row : tdat_runs[r - 1])
-          h.samples.push_back({static_cast<std::uint64_t>(row[0]), row[3], row[2]});
-        h.best_f = h.steps.empty() ? std::stod(e[3]) : h.steps.back().best_f;
+          h.samples.push_back({evaluations_of(row[0], tdat), row[3], row[2]});
+        h.best_f =
+            h.steps.empty() ? data_real(e[3], "coco: " + where + ": final value") : h.steps.back().best_f;
         out.push_back(std::move(h));
       }
     }

@@ -9,7 +9,9 @@
 #include <map>
 #include <sstream>
 
+#include "base/json_text.hpp"
 #include "experiment/bbob_suite.hpp"
+#include "experiment/strict_data.hpp"
 #include "optim/campaign.hpp"
 #include "optim/json_io.hpp"
 #include "optim/result.hpp"
@@ -81,6 +83,21 @@ std::vector<std::string> write_ioh(const std::vector<RunHistory>& runs, const st
   return written;
 }
 
+namespace {
+/// Largest count read back (evaluations, instances): exact in a double.
+constexpr double kMaxDataCount = 9007199254740992.0;
+
+/// j[key] as a count: a non-negative integer up to `max` (nlohmann's get<int>() of 1e300 or of -1 would
+/// cast out of range or wrap).
+std::uint64_t count_in(const nlohmann::json& j, const char* key, const fs::path& file, double max) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_integer() || v.get<double>() < 0 || v.get<double>() > max)
+    throw optim::InvalidInput("ioh: " + file.string() + ": '" + key + "' must be an integer in [0, " +
+                              optim::format_number(max) + "], got " + base::echo(v));
+  return v.get<std::uint64_t>();
+}
+}  // namespace
+
 std::vector<RunHistory> read_ioh(const std::string& algorithm_dir) {
   std::vector<fs::path> metas;
   for (const auto& e : fs::directory_iterator(algorithm_dir))
@@ -92,10 +109,11 @@ std::vector<RunHistory> read_ioh(const std::string& algorithm_dir) {
   for (const auto& meta_path : metas) {
     nlohmann::json meta;
     try {
-      meta = nlohmann::json::parse(read_text(meta_path));
-      const int f = meta.at("function_id").get<int>();
+      meta = base::parse_json_text(read_text(meta_path), "ioh: " + meta_path.string());
+      const int f = static_cast<int>(count_in(meta, "function_id", meta_path, 1e6));
       for (const auto& sc : meta.at("scenarios")) {
-        const fs::path dat = meta_path.parent_path() / sc.at("path").get<std::string>();
+        const fs::path dat = data_file_in(meta_path.parent_path(), sc.at("path").get<std::string>(),
+                                          "ioh: " + meta_path.string());
         std::istringstream in(read_text(dat));
         std::vector<std::vector<Step>> steps;
         std::string line;
@@ -108,11 +126,13 @@ std::vector<RunHistory> read_ioh(const std::string& algorithm_dir) {
           if (steps.empty())
             throw optim::InvalidInput("ioh: " + dat.string() + ": data before the first header line");
           std::istringstream fields(line);
-          unsigned long e = 0;
-          double y = 0;
-          if (!(fields >> e >> y))
-            throw optim::InvalidInput("ioh: " + dat.string() + ": bad row '" + line + "'");
-          steps.back().push_back({e, y});
+          std::string e, y, extra;
+          if (!(fields >> e >> y) || (fields >> extra))
+            throw optim::InvalidInput("ioh: " + dat.string() + ": bad row '" + base::echo_text(line) +
+                                      "' (expected: evaluations raw_y)");
+          const std::string where = "ioh: " + dat.string();
+          steps.back().push_back(
+              {data_count(e, where, kMaxDataCount, /*allow_real=*/true), data_real(y, where)});
         }
         const auto& jruns = sc.at("runs");
         if (jruns.size() != steps.size())
@@ -124,9 +144,9 @@ std::vector<RunHistory> read_ioh(const std::string& algorithm_dir) {
           h.suite = "bbob";
           h.function = std::to_string(f);
           h.function_id = f;
-          h.dimension = sc.at("dimension").get<std::size_t>();
-          h.instance = jruns[r].at("instance").get<std::uint64_t>();
-          h.evaluations = jruns[r].at("evals").get<std::uint64_t>();
+          h.dimension = count_in(sc, "dimension", meta_path, 1e6);
+          h.instance = count_in(jruns[r], "instance", meta_path, kMaxDataCount);
+          h.evaluations = count_in(jruns[r], "evals", meta_path, kMaxDataCount);
           h.budget = h.evaluations;
           h.f_opt = 0.0;
           h.steps = std::move(steps[r]);

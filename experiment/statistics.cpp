@@ -9,8 +9,10 @@
 #include <sstream>
 #include <tuple>
 
+#include "base/json_text.hpp"
 #include "experiment/bbob_suite.hpp"
 #include "experiment/ert.hpp"
+#include "experiment/strict_data.hpp"
 #include "optim/campaign.hpp"
 #include "optim/result.hpp"
 
@@ -236,7 +238,7 @@ std::vector<ErtRow> read_ert_csv(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);  // header
-  while (std::getline(in, line)) {
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     std::vector<std::string> f;
     std::string cur;
@@ -262,20 +264,25 @@ std::vector<ErtRow> read_ert_csv(const std::string& text) {
       }
     }
     f.push_back(cur);
+    const std::string where = "ert.csv line " + std::to_string(number);
     if (f.size() != 10)
-      throw optim::InvalidInput("ert.csv: expected 10 fields, got " + std::to_string(f.size()) + ": " + line);
+      throw optim::InvalidInput(where + ": expected 10 fields, got " + std::to_string(f.size()) + ": " +
+                                base::echo_text(line));
     ErtRow r;
     r.optimizer = f[0];
     r.suite = f[1];
     r.function = f[2];
-    r.dimension = std::stoul(f[3]);
-    auto num = [](const std::string& t) { return t == "inf" ? kInf : std::stod(t); };
-    r.target = num(f[4]);
-    r.ert = num(f[5]);
-    r.ert_low = num(f[6]);
-    r.ert_high = num(f[7]);
-    r.successes = std::stoul(f[8]);
-    r.runs = std::stoul(f[9]);
+    // Strictly: std::stoul/stod threw std::out_of_range on 99999999999999999999 and accepted "-1" and "2x".
+    r.dimension = data_count(f[3], where + ", dimension", 1e6);
+    auto num = [&](const std::string& t, const char* field) {
+      return t == "inf" ? kInf : data_real(t, where + ", " + field);
+    };
+    r.target = num(f[4], "target_delta_f");
+    r.ert = num(f[5], "ert");
+    r.ert_low = num(f[6], "ert_low");
+    r.ert_high = num(f[7], "ert_high");
+    r.successes = data_count(f[8], where + ", successes", 9007199254740992.0);
+    r.runs = data_count(f[9], where + ", runs", 9007199254740992.0);
     rows.push_back(std::move(r));
   }
   return rows;
