@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "base/json_text.hpp"
 #include "optim/types.hpp"
 
 namespace tmdopt::problems {
@@ -16,7 +17,7 @@ std::string trim(const std::string& s) {
 }
 
 [[noreturn]] void bad(const std::string& text, const std::string& why) {
-  throw optim::InvalidOption("vbtmd: option 'point' " + why + ", got '" + text + "'");
+  throw optim::InvalidOption("vbtmd: option 'point' " + why + ", got '" + base::echo_text(text) + "'");
 }
 
 std::size_t index_of(const std::string& name, const std::string& text,
@@ -25,7 +26,7 @@ std::size_t index_of(const std::string& name, const std::string& text,
   if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
   std::string known;
   for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  bad(text, "names no output point of the case '" + name + "' (outputs: " + known + ")");
+  bad(text, "names no output point of the case '" + base::echo_text(name) + "' (outputs: " + known + ")");
 }
 }  // namespace
 
@@ -84,12 +85,12 @@ PointObjective parse_point_objective(const std::string& raw, const std::vector<s
       char* end = nullptr;
       w = std::strtod(ws.c_str(), &end);
       if (ws.empty() || end != ws.c_str() + ws.size() || !std::isfinite(w) || !(w > 0))
-        bad(raw, "needs weights > 0 (weight '" + ws + "')");
+        bad(raw, "needs weights > 0 (weight '" + base::echo_text(ws) + "')");
       name = trim(item.substr(star + 1));
     }
     const std::size_t idx = index_of(name, raw, names);
     if (std::find(p.points.begin(), p.points.end(), idx) != p.points.end())
-      bad(raw, "names the point '" + name + "' twice");
+      bad(raw, "names the point '" + base::echo_text(name) + "' twice");
     p.points.push_back(idx);
     p.weights.push_back(w);
     if (comma == std::string::npos) break;
