@@ -1,8 +1,8 @@
 #include "fuzz/entry_points.hpp"
 
-#include <stdexcept>
-
 #include "base/json_text.hpp"
+#include "fuzz/data_entry_points.hpp"
+#include "fuzz/expect_clean.hpp"
 #include "optim/campaign.hpp"
 #include "optim/options.hpp"
 #include "optim/parse_values.hpp"
@@ -21,16 +21,6 @@ namespace {
 
 std::string text_of(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
-}
-
-/// Runs `parse` and swallows only the project's own input errors.
-template <class F>
-void expect_clean(F&& parse) {
-  try {
-    parse();
-  } catch (const std::invalid_argument& e) {
-    (void)base::echo_text(e.what());
-  }
 }
 
 nlohmann::json json_of(const std::uint8_t* data, std::size_t size) {
@@ -115,6 +105,11 @@ const std::vector<FuzzTarget>& fuzz_targets() {
       {"vehicle_config", run_vehicle_config, "vehicle JSON"},
       {"campaign", run_campaign, "campaign JSON (tmdopt suite)"},
       {"study_config", run_study_config, "study JSON (tmdopt study)"},
+      {"points_csv", run_points_csv, "points CSV (tmdopt evaluate --points, optim/point_csv)"},
+      {"point_objective", run_point_objective, "vbtmd point= expressions (NAME, max(...), sum(w*A,...))"},
+      {"ert_csv", run_ert_csv, "ert.csv (experiment/statistics read_ert_csv)"},
+      {"coco_folder", run_coco_folder, "COCO bbob-new2 data: .info, .dat, .tdat (experiment read_coco)"},
+      {"ioh_folder", run_ioh_folder, "IOHprofiler data: meta JSON and .dat (experiment read_ioh)"},
   };
   return targets;
 }

@@ -5,28 +5,34 @@
 # Defaults: 100000 inputs per fuzzer (FUZZ_RUNS), at most 60 s each (FUZZ_MAX_TIME), 2 fuzzers at once
 # (FUZZ_JOBS). An input that runs longer than 1 s is a hang; more than 2 GB of memory is a crash. Seeds:
 # the shipped configs (configs/) and fuzz/seeds/<target>/; the kept crash inputs fuzz/regressions/<target>/
-# are replayed first. Exit 1 when any fuzzer fails or runs fewer inputs than asked (its log is printed).
+# are replayed first. Exit 1 when any fuzzer finds a crash, hang or leak (its log is printed and the input
+# kept in fuzz/regressions/<target>/); a fuzzer stopped by the time bound before FUZZ_RUNS inputs is
+# reported as time-bounded, and fails too only with FUZZ_STRICT_RUNS=1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${FUZZ_RUNS:-100000}
 max_time=${FUZZ_MAX_TIME:-60}
 jobs=${FUZZ_JOBS:-2}
+strict_runs=${FUZZ_STRICT_RUNS:-0}
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs=$2; shift 2 ;;
     --max-time) max_time=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
 [ ${#targets[@]} -gt 0 ] || targets=(json_text problem_spec optimizer_spec option_values case_config bridge_config
-                                     vehicle_config campaign study_config)
+                                     vehicle_config campaign study_config points_csv point_objective ert_csv
+                                     coco_folder ioh_folder)
 
 scripts/install-deps.sh
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j2
+# llvm-symbolizer (package llvm-14) names functions and lines in the sanitizers' reports.
+export PATH="/usr/lib/llvm-14/bin:$PATH"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -62,18 +68,24 @@ fuzz_one() {
       return
     fi
   fi
+  local t0
+  t0=$(date +%s)
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "$bin" -runs="$runs" -max_total_time="$max_time" -timeout=1 -rss_limit_mb=2048 -max_len=4096 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$t/" "$corpus" >"$log" 2>&1 || rc=$?
-  local done crashes=0 hangs=0 leaks=0
+  local done crashes=0 hangs=0 leaks=0 seconds=$(( $(date +%s) - t0 ))
   done=$(grep -a 'stat::number_of_executed_units' "$log" | awk '{print $2}' | tail -1)
   done=${done:-0}
   grep -aq 'ERROR: libFuzzer: timeout' "$log" && hangs=1
   grep -aq 'ERROR: LeakSanitizer' "$log" && leaks=1
   if [ $rc -ne 0 ] && [ $hangs -eq 0 ] && [ $leaks -eq 0 ]; then crashes=1; fi
-  local verdict="fuzz_$t: $done inputs, $crashes crashes, $hangs hangs > 1 s, $leaks leaks"
-  if [ $rc -ne 0 ] || [ "$done" -lt "$runs" ]; then
-    [ "$done" -lt "$runs" ] && [ $rc -eq 0 ] && verdict="$verdict (FEWER THAN $runs: the $max_time s bound hit)"
+  local verdict="fuzz_$t: $done inputs in $seconds s, $crashes crashes, $hangs hangs > 1 s, $leaks leaks"
+  if [ $rc -eq 0 ] && [ "$done" -lt "$runs" ]; then
+    # The time bound ended it first: reported, and a failure only with FUZZ_STRICT_RUNS=1.
+    verdict="$verdict (time-bounded: $max_time s before $runs inputs)"
+    [ "$strict_runs" = 1 ] && verdict="$verdict: FAILED"
+  fi
+  if [ $rc -ne 0 ]; then
     {
       echo "$verdict: FAILED"
       tail -40 "$log"

@@ -51,11 +51,11 @@ TEST(FuzzRegressions, EveryKeptInputAndSeedParsesOrFailsCleanly) {
                                                         {"study_config", "studies"},
                                                         {"json_text", "cases"}})
     total += replay(*find_fuzz_target(target), root / "configs" / kind);
-  EXPECT_GE(total, 30u);  // the seeds alone are 24 files, the configs 7
+  EXPECT_GE(total, 45u);  // the seeds alone are 37 files, the shipped configs 12
 }
 
 TEST(FuzzRegressions, EveryTargetIsNamedAndFound) {
-  ASSERT_EQ(fuzz_targets().size(), 9u);
+  ASSERT_EQ(fuzz_targets().size(), 14u);
   for (const FuzzTarget& t : fuzz_targets()) EXPECT_EQ(find_fuzz_target(t.name), &t);
   EXPECT_EQ(find_fuzz_target("no_such_target"), nullptr);
 }
