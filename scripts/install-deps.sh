@@ -14,6 +14,7 @@ packages=(
   libcli11-dev           # command-line parsing (app)
   python3-matplotlib python3-numpy  # plots in results/ (scripts/plot_*.py)
   clang-14 libclang-rt-14-dev  # libFuzzer + ASan/UBSan runtimes for the fuzz preset (scripts/fuzz.sh)
+  llvm-14                # llvm-symbolizer: function names and lines in sanitizer reports (only Recommended by clang-14)
 )
 missing=()
 for p in "${packages[@]}"; do
