@@ -43,7 +43,8 @@ const OptionTable<DycorsOptions>& option_table() {
         "relative decrease of the run's best value that counts as a success; >= 0"},
        {"horizon", &DycorsOptions::horizon,
         "evaluations after the design over which the perturbation probability falls to one coordinate; "
-        "0 = 100 d"},
+        "0 = 100 d",
+        kUnlimitedCount},
        {"min_distance", &DycorsOptions::min_distance,
         "candidates closer than this to an evaluated point (unit cube, Euclidean) are not proposed; > 0"},
        {"restart", &DycorsOptions::restart,
@@ -59,7 +60,8 @@ const OptionTable<DycorsOptions>& option_table() {
         "an ask that opens a cycle of weights draws its candidates uniformly over the box, not around the "
         "best point (Regis & Shoemaker 2007, global MSRBF)"},
        {"max_evaluations", &DycorsOptions::max_evaluations,
-        "own limit on points asked (then 'completed'); 0 = until the harness budget stops the run"}});
+        "own limit on points asked (then 'completed'); 0 = until the harness budget stops the run",
+        kUnlimitedCount}});
   return table;
 }
 
