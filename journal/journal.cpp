@@ -43,7 +43,7 @@ std::string point_key(const optim::Point& x) {
 
 std::vector<double> doubles_of(const std::string& bytes) {
   std::vector<double> v(bytes.size() / sizeof(double));
-  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+  if (!v.empty()) std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));  // data() may be null when empty
   return v;
 }
 }  // namespace
