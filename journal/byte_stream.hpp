@@ -56,7 +56,7 @@ class ByteReader {
     const auto n = get<std::uint64_t>();
     if (n > (bytes_.size() - at_) / sizeof(double)) need(bytes_.size() + 1);
     std::vector<double> v(n);
-    std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(double));
+    if (n > 0) std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(double));  // data() may be null when empty
     at_ += n * sizeof(double);
     return v;
   }
