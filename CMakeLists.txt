@@ -44,6 +44,14 @@ else()
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Under ASan, Eigen's own guess of "malloc is 16-byte aligned" turns off (Memory.h tests __SANITIZE_ADDRESS__)
+# and it switches to its handmade allocator, which frees by reading a byte before the block. Debian's
+# libpagmo, built without sanitizers, allocates Eigen matrices with plain malloc; freeing them in our code
+# then read outside the block (ASan: heap-buffer-overflow in handmade_aligned_free). glibc's malloc on x86-64
+# is 16-byte aligned (and ASan's is too), so both sides are told to use plain malloc/free.
+if(TMDOPT_SANITIZE OR TMDOPT_FUZZ)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 if(TMDOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -35,11 +35,9 @@ void run_problem_spec(const std::uint8_t* data, std::size_t size) {
   expect_clean([&] {
     const std::string text = text_of(data, size);
     const optim::Spec spec = optim::Spec::parse(text);
-    if (spec.name == "vbtmd") {
-      // Creating it simulates the case (seconds); its options are what comes from outside.
-      problems::VbtmdOptions o;
-      problems::vbtmd_option_table().apply(spec.params, o);
-      o.validate();
+    if (spec.name == "vbtmd" || spec.name == "vbtmd_dh") {
+      // Creating either simulates the case (seconds); its options are what comes from outside.
+      (void)problems::parse_vbtmd_options(spec.name, spec.params);
       return;
     }
     (void)problems::problem_registry().create(text);

@@ -163,6 +163,11 @@ class VbtmdProblem : public optim::Problem {
 optim::RegistryEntry<optim::Problem> vbtmd_entry();
 optim::RegistryEntry<optim::Problem> vbtmd_dh_entry();
 
+/// The options of a "vbtmd" or "vbtmd_dh" spec (family = its name), checked as creating it would check them
+/// (unknown keys, ranges, vbtmd_dh's layout) but without simulating anything: what --problem accepts.
+/// Throws optim::InvalidOption naming the option and the value.
+VbtmdOptions parse_vbtmd_options(const std::string& family, const nlohmann::json& params);
+
 /// Builds the problem from options: prepares one simulated case per (seed, speed) pair.
 std::unique_ptr<VbtmdProblem> make_vbtmd_problem(const VbtmdOptions& options, const std::string& name);
 

@@ -30,13 +30,16 @@ std::unique_ptr<VbtmdProblem> make_vbtmd_problem(const VbtmdOptions& options, co
   return std::make_unique<VbtmdProblem>(options, std::move(cases), name);
 }
 
-namespace {
-VbtmdOptions parse_options(const nlohmann::json& params) {
+VbtmdOptions parse_vbtmd_options(const std::string& family, const nlohmann::json& params) {
   VbtmdOptions o;
   vbtmd_option_table().apply(params, o);
   o.validate();
+  if (family == "vbtmd_dh" && o.layout != "distributed")
+    throw optim::InvalidOption("vbtmd_dh: option 'layout' must be 'distributed', got '" + o.layout + "'");
   return o;
 }
+
+namespace {
 std::string spec_name(const std::string& family, const nlohmann::json& params) {
   optim::Spec s;
   s.name = family;
@@ -57,7 +60,7 @@ optim::RegistryEntry<optim::Problem> vbtmd_entry() {
       "(option "
       "start)",
       vbtmd_option_table().describe(), [](const nlohmann::json& params) -> std::unique_ptr<optim::Problem> {
-        return make_vbtmd_problem(parse_options(params), spec_name("vbtmd", params));
+        return make_vbtmd_problem(parse_vbtmd_options("vbtmd", params), spec_name("vbtmd", params));
       }};
 }
 
@@ -68,10 +71,7 @@ optim::RegistryEntry<optim::Problem> vbtmd_dh_entry() {
           "(start=classical)",
           vbtmd_option_table().describe(),
           [](const nlohmann::json& params) -> std::unique_ptr<optim::Problem> {
-            VbtmdOptions o = parse_options(params);
-            if (o.layout != "distributed")
-              throw optim::InvalidOption("vbtmd_dh: option 'layout' must be 'distributed', got '" + o.layout +
-                                         "'");
+            const VbtmdOptions o = parse_vbtmd_options("vbtmd_dh", params);
             const double mu0 = o.mu0;
             std::shared_ptr<const optim::Problem> inner = make_vbtmd_problem(o, spec_name("vbtmd", params));
             return std::make_unique<DenHartogView>(inner, mu0, spec_name("vbtmd_dh", params),

@@ -44,7 +44,7 @@ seed_corpus() {
   [ -d "fuzz/seeds/$t" ] && cp fuzz/seeds/"$t"/* "$dir"/ 2>/dev/null || true
   [ -d "fuzz/regressions/$t" ] && cp fuzz/regressions/"$t"/* "$dir"/ 2>/dev/null || true
   case $t in
-    json_text) cp configs/*/*.json "$dir"/ ;;
+    json_text) for f in configs/*/*.json; do cp "$f" "$dir/$(basename "$(dirname "$f")")-$(basename "$f")"; done ;;
     case_config) cp configs/cases/*.json "$dir"/ ;;
     bridge_config) cp configs/bridges/*.json "$dir"/ ;;
     vehicle_config) cp configs/vehicles/*.json "$dir"/ ;;

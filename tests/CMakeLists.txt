@@ -4,20 +4,11 @@ include(GoogleTest)
 # executable, so the fixture is built once, not once per test case (study_run runs a miniature study twice).
 set(TMDOPT_WHOLE_EXECUTABLE_TESTS study_test_study_run)
 file(GLOB_RECURSE TMDOPT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
-# Not in the sanitizer build: under AddressSanitizer Eigen switches to its hand-made aligned allocator
-# (Eigen/src/Core/util/Memory.h: EIGEN_MALLOC_ALREADY_ALIGNED is 0 with __SANITIZE_ADDRESS__), while Debian's
-# libpagmo.so allocates the Eigen members of pagmo::cmaes / xnes with malloc; the destructors our sanitized
-# code instantiates then free them the other way (ASan: heap-buffer-overflow in handmade_aligned_free). The
-# pagmo and restart suites run in every other build.
-set(TMDOPT_NOT_UNDER_SANITIZERS optim_test_pagmo optim_test_restart)
 foreach(src ${TMDOPT_TEST_SOURCES})
   get_filename_component(area ${src} DIRECTORY)
   get_filename_component(area ${area} NAME)
   get_filename_component(stem ${src} NAME_WE)
   set(target ${area}_${stem})
-  if(TMDOPT_SANITIZE AND target IN_LIST TMDOPT_NOT_UNDER_SANITIZERS)
-    continue()
-  endif()
   add_executable(${target} ${src})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE tmdopt_study tmdopt_experiment tmdopt_journal tmdopt_problems tmdopt_optim tmdopt_vbtmd GTest::gtest GTest::gtest_main)

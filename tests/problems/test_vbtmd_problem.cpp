@@ -256,6 +256,12 @@ TEST(VbtmdOptions, BadOptionsAreRejected) {
   EXPECT_THROW(VbtmdProblem(o, {}), optim::InvalidOption);
   EXPECT_THROW(problem_registry().create("vbtmd:case=no_such_case"), vbtmd::ConfigError);
   EXPECT_THROW(problem_registry().create("vbtmd_dh:layout=independent"), optim::InvalidOption);
+  // What --problem accepts is checked without simulating: the same verdicts as creating the problem.
+  const auto params = [](const std::string& text) { return optim::Spec::parse(text).params; };
+  EXPECT_THROW(parse_vbtmd_options("vbtmd_dh", params("vbtmd_dh:layout=independent")), optim::InvalidOption);
+  EXPECT_EQ(parse_vbtmd_options("vbtmd", params("vbtmd:layout=independent")).layout, "independent");
+  EXPECT_EQ(parse_vbtmd_options("vbtmd_dh", params("vbtmd_dh:tmds=5")).tmds, 5u);
+  EXPECT_THROW(parse_vbtmd_options("vbtmd", params("vbtmd:colour=red")), optim::InvalidOption);
 }
 
 TEST(VbtmdMassRatio, ReproducesThePapersMassOnTheReferenceBridge) {
