@@ -12,6 +12,7 @@
 #include "optim/json_io.hpp"
 #include "optim/parse_values.hpp"
 #include "optim/types.hpp"
+#include "problems/static_load_spec.hpp"
 #include "provenance/provenance.hpp"
 #include "vbtmd/bridge_config.hpp"
 #include "vbtmd/static_analysis.hpp"
@@ -27,51 +28,6 @@ struct StaticArgs {
   std::string deck_half_width_m = "12.5";  ///< loads must lie on the deck (BRIEF §1: 25 m top width)
 };
 
-/// A number as people write it (40, 12.5, 1e+09).
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-/// Largest point load accepted (1e9 N = 100 000 t): far beyond any vehicle, well inside double precision.
-constexpr double kMaxLoadN = 1e9;
-
-// "s=74,e=0,P=100e3" → PointLoad; every key once, s and P required.
-vbtmd::PointLoad parse_load(const std::string& text, double length_m, double half_width_m) {
-  vbtmd::PointLoad load;
-  bool has_s = false, has_e = false, has_p = false;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos)
-      throw optim::InvalidOption("--load '" + text + "': expected key=value items (s, e, P), got '" + item +
-                                 "'");
-    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
-    const std::string what = "--load " + key;
-    bool* seen = key == "s" ? &has_s : key == "e" ? &has_e : key == "P" ? &has_p : nullptr;
-    if (!seen)
-      throw optim::InvalidOption("--load '" + text + "': unknown key '" + key + "' (known: s, e, P)");
-    if (*seen) throw optim::InvalidOption("--load '" + text + "': key '" + key + "' given twice");
-    *seen = true;
-    const double x = optim::parse_real(what, value);
-    (key == "s" ? load.s_m : key == "e" ? load.e_m : load.downward_force_n) = x;
-  }
-  if (!has_s || !has_p) throw optim::InvalidOption("--load '" + text + "': s and P are required");
-  if (!(load.s_m >= 0 && load.s_m <= length_m))
-    throw optim::InvalidOption("--load '" + text + "': s must be in [0, " + std::to_string(length_m) +
-                               "] m, got " + std::to_string(load.s_m));
-  if (!(std::abs(load.e_m) <= half_width_m))
-    throw optim::InvalidOption("--load '" + text + "': e must be on the deck, |e| <= --deck-half-width-m = " +
-                               num(half_width_m) + " m, got " + num(load.e_m));
-  if (!(std::abs(load.downward_force_n) <= kMaxLoadN))
-    throw optim::InvalidOption("--load '" + text + "': P must be within +-" + num(kMaxLoadN) +
-                               " N (a linear static analysis of a girder), got " +
-                               num(load.downward_force_n));
-  return load;
-}
-
 void run_static(const StaticArgs& a) {
   const vbtmd::BridgeConfig config = vbtmd::load_bridge_config(a.bridge);
   const vbtmd::BridgeModel model = vbtmd::build_bridge(config);
@@ -79,7 +35,7 @@ void run_static(const StaticArgs& a) {
   const double half_width_m = optim::parse_real("--deck-half-width-m", a.deck_half_width_m);
   if (!(half_width_m > 0))
     throw optim::InvalidOption("--deck-half-width-m must be > 0, got '" + a.deck_half_width_m + "'");
-  for (const auto& text : a.loads) loads.push_back(parse_load(text, model.length_m(), half_width_m));
+  for (const auto& text : a.loads) loads.push_back(problems::parse_static_load(text, model.length_m(), half_width_m));
   const Eigen::VectorXd u = vbtmd::static_displacement(model, loads);
   std::cout << "bridge " << config.name << ": " << loads.size() << " load(s)\n";
   nlohmann::json j_loads = nlohmann::json::array(), j_points = nlohmann::json::array();

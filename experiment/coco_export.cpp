@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "base/json_text.hpp"
 #include "experiment/strict_data.hpp"
 #include "optim/campaign.hpp"
 #include "optim/json_io.hpp"
@@ -152,8 +153,9 @@ std::vector<RunHistory> read_coco(const std::string& algorithm_dir) {
   for (const auto& e : fs::recursive_directory_iterator(algorithm_dir))
     if (e.is_regular_file() && e.path().extension() == ".info") infos.push_back(e.path());
   std::sort(infos.begin(), infos.end());
-  const std::regex header_re(R"(funcId\s*=\s*(\d+).*DIM\s*=\s*(\d+).*algId\s*=\s*'([^']*)')");
-  const std::regex entry_re(R"(^\s*(\d+):(\d+)\|(\S+)\s*$)");
+  // Compiled once (std::regex construction costs far more than reading a small .info file).
+  static const std::regex header_re(R"(funcId\s*=\s*(\d+).*DIM\s*=\s*(\d+).*algId\s*=\s*'([^']*)')");
+  static const std::regex entry_re(R"(^\s*(\d+):(\d+)\|(\S+)\s*$)");
   for (const auto& info : infos) {
     std::istringstream in(read_text(info));
     std::string line;
@@ -189,7 +191,7 @@ std::vector<RunHistory> read_coco(const std::string& algorithm_dir) {
       for (std::size_t r = 1; r < parts.size(); ++r) {
         std::smatch e;
         if (!std::regex_match(parts[r], e, entry_re))
-          throw optim::InvalidInput("coco: " + where + ": run entry '" + parts[r] +
+          throw optim::InvalidInput("coco: " + where + ": run entry '" + base::echo_text(parts[r]) +
                                     "' is not instance:evaluations|value");
         RunHistory h;
         h.optimizer = alg;

@@ -9,7 +9,7 @@ target_link_libraries(tmdopt_fuzz_entry PUBLIC tmdopt_study tmdopt_experiment tm
 
 if(TMDOPT_FUZZ)
   set(TMDOPT_FUZZ_TARGETS json_text problem_spec optimizer_spec option_values case_config bridge_config
-      vehicle_config campaign study_config points_csv point_objective ert_csv coco_folder ioh_folder)
+      vehicle_config campaign study_config points_csv point_objective ert_csv coco_folder ioh_folder manifest load_spec)
   foreach(name ${TMDOPT_FUZZ_TARGETS})
     add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/harness/fuzz_main.cpp)
     target_compile_definitions(fuzz_${name} PRIVATE TMDOPT_FUZZ_TARGET="${name}")

@@ -11,8 +11,11 @@
 #include "experiment/ioh_export.hpp"
 #include "experiment/statistics.hpp"
 #include "fuzz/expect_clean.hpp"
+#include "optim/json_io.hpp"
+#include "optim/output_dir.hpp"
 #include "optim/point_csv.hpp"
 #include "problems/point_objective.hpp"
+#include "problems/static_load_spec.hpp"
 
 namespace tmdopt::fuzz {
 
@@ -110,6 +113,26 @@ void run_ioh_folder(const std::uint8_t* data, std::size_t size) {
   put(dir / "IOHprofiler_f1_Sphere.json", parts, 0);
   put(dir / "data_f1_Sphere" / "IOHprofiler_f1_DIM2.dat", parts, 1);
   expect_clean([&] { (void)experiment::read_ioh(dir.string()); });
+}
+
+void run_manifest(const std::uint8_t* data, std::size_t size) {
+  const fs::path dir = scratch() / "out";
+  put(dir / "manifest.json", {text_of(data, size)}, 0);
+  // A configuration with nesting, so that a same-command manifest is compared field by field.
+  static const nlohmann::json config = {{"budget", 100}, {"problems", {"sphere:dim=2", "vbtmd"}},
+                                        {"optimizer", {{"name", "ps"}, {"step", 0.1}}}};
+  for (const bool overwrite : {false, true}) {
+    try {
+      optim::OutputDir::claim(dir.string(), "suite", config, overwrite).finish({{"failed_evaluations", 0}});
+    } catch (const optim::OutputError& e) {
+      (void)base::echo_text(e.what());
+    }
+    put(dir / "manifest.json", {text_of(data, size)}, 0);
+  }
+}
+
+void run_load_spec(const std::uint8_t* data, std::size_t size) {
+  expect_clean([&] { (void)problems::parse_static_load(text_of(data, size), 200.0, 12.5); });
 }
 
 }  // namespace tmdopt::fuzz

@@ -1,6 +1,6 @@
 #pragma once
-// Fuzz entry points for the readers of outside data (points CSV, ert.csv, COCO and IOHprofiler folders)
-// and of vbtmd's point= expressions; fuzz/entry_points.cpp lists them with the config and spec parsers.
+// Fuzz entry points for the readers of outside data (points CSV, ert.csv, COCO and IOHprofiler folders,
+// an output folder's manifest.json), of vbtmd's point= expressions and of `static --load` values; fuzz/entry_points.cpp lists them with the config and spec parsers.
 
 #include <cstddef>
 #include <cstdint>
@@ -18,5 +18,11 @@ void run_ert_csv(const std::uint8_t* data, std::size_t size);
 void run_coco_folder(const std::uint8_t* data, std::size_t size);
 /// Parts split at form feeds: the IOHprofiler meta JSON of function 1 and its .dat, read with read_ioh.
 void run_ioh_folder(const std::uint8_t* data, std::size_t size);
+
+/// The text as DIR/manifest.json of an output folder that a "suite" run then claims (optim::OutputDir),
+/// once without and once with --overwrite; a refusal (OutputError) is a clean outcome.
+void run_manifest(const std::uint8_t* data, std::size_t size);
+/// The text as one `tmdopt static --load` value on a 200 m bridge with a 12.5 m deck half width.
+void run_load_spec(const std::uint8_t* data, std::size_t size);
 
 }  // namespace tmdopt::fuzz

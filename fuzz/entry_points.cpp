@@ -108,6 +108,8 @@ const std::vector<FuzzTarget>& fuzz_targets() {
       {"ert_csv", run_ert_csv, "ert.csv (experiment/statistics read_ert_csv)"},
       {"coco_folder", run_coco_folder, "COCO bbob-new2 data: .info, .dat, .tdat (experiment read_coco)"},
       {"ioh_folder", run_ioh_folder, "IOHprofiler data: meta JSON and .dat (experiment read_ioh)"},
+      {"manifest", run_manifest, "an output folder's manifest.json (optim::OutputDir::claim)"},
+      {"load_spec", run_load_spec, "tmdopt static --load values (problems/static_load_spec)"},
   };
   return targets;
 }

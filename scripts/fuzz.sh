@@ -26,7 +26,7 @@ while [ $# -gt 0 ]; do
 done
 [ ${#targets[@]} -gt 0 ] || targets=(json_text problem_spec optimizer_spec option_values case_config bridge_config
                                      vehicle_config campaign study_config points_csv point_objective ert_csv
-                                     coco_folder ioh_folder)
+                                     coco_folder ioh_folder manifest load_spec)
 
 scripts/install-deps.sh
 cmake --preset fuzz >/dev/null
@@ -34,6 +34,9 @@ cmake --build --preset fuzz -j2
 # llvm-symbolizer (package llvm-14) names functions and lines in the sanitizers' reports.
 export PATH="/usr/lib/llvm-14/bin:$PATH"
 
+# The folder readers' and the manifest's scratch files (fuzz/data_entry_points.cpp: under $TMPDIR) go to
+# memory when the machine has /dev/shm: thousands of small writes, renames and fsyncs a second.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 

@@ -55,7 +55,7 @@ TEST(FuzzRegressions, EveryKeptInputAndSeedParsesOrFailsCleanly) {
 }
 
 TEST(FuzzRegressions, EveryTargetIsNamedAndFound) {
-  ASSERT_EQ(fuzz_targets().size(), 14u);
+  ASSERT_EQ(fuzz_targets().size(), 16u);
   for (const FuzzTarget& t : fuzz_targets()) EXPECT_EQ(find_fuzz_target(t.name), &t);
   EXPECT_EQ(find_fuzz_target("no_such_target"), nullptr);
 }
