@@ -4,18 +4,14 @@
 #include <sstream>
 
 #include "base/json_text.hpp"
+#include "base/number_text.hpp"
 #include "optim/parse_values.hpp"
 #include "optim/types.hpp"
 
 namespace tmdopt::problems {
 
 namespace {
-/// A number as people write it (40, 12.5, 1e+09).
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return base::number_text(v); }
 }  // namespace
 
 // "s=74,e=0,P=100e3" → PointLoad; every key once, s and P required.

@@ -6,17 +6,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "base/number_text.hpp"
 #include "vbtmd/config_reader.hpp"
 
 namespace tmdopt::vbtmd {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return base::number_text(v); }
 
 /// The layout a case gets when it names none: at the bridge's reference deck point (where its modal
 /// masses are normalised), spread over ±8 m or the deck, whichever is narrower. For the reference bridge

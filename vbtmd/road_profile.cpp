@@ -1,6 +1,7 @@
 #include "vbtmd/road_profile.hpp"
 
 #include "base/json_text.hpp"
+#include "base/number_text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -24,12 +25,7 @@ constexpr double kMaxTableNodes = 2.0e7;  // guard against absurd lengths (≈ 3
 constexpr double kMaxWaviness = 10.0;     // (n/n0)^-w stays finite for any sane band
 constexpr int kMaxHarmonics = 10'000'000;
 
-/// Shortest decimal that reads back to the same double (for messages).
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), r.ptr);
-}
+std::string num(double v) { return base::exact_number_text(v); }
 
 [[noreturn]] void bad(const std::string& path, const std::string& field, const std::string& what) {
   throw ConfigError(path + "." + field + " " + what);

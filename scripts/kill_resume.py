@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Kill a real run with SIGKILL at seeded random moments, resume it, and compare with an uninterrupted run.
+
+Issue 12's test at full size (CTest's Resume.* tests do the same on a miniature study and a small suite,
+so that CI stays fast): the command is run once uninterrupted (its wall time T), then KILLS times into a
+fresh folder, killed with SIGKILL after a uniform random delay in (0.05 T, 0.95 T) (numpy-free: Python's
+random.Random(seed)), and continued with `--resume` until it exits 0. Each resumed folder must hold the
+same files as the uninterrupted one, equal after dropping timing and provenance (the comparison of
+tests/mpi/check_ranks.py: JSON without provenance and wall times, Markdown without the wall column).
+
+Usage:
+  scripts/kill_resume.py --tmdopt build/bin/tmdopt study [--kills 10] [--seed 1]   # tmdopt study --quick
+  scripts/kill_resume.py --tmdopt build/bin/tmdopt suite CAMPAIGN [--kills 10]
+Prints one line per kill (delay, whether the journal held work, the resume's wall time) and exits 1 on any
+difference.
+"""
+import argparse
+import os
+import random
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests", "mpi"))
+import check_ranks  # noqa: E402  (the one comparison of outputs, shared with the MPI check)
+
+
+def command(args, out):
+    if args.kind == "study":
+        return [args.tmdopt, "study", "--quick", "--no-plots", "--out", out]
+    return [args.tmdopt, "suite", args.campaign, "--no-plots", "--out", out]
+
+
+def run(cmd, log):
+    t0 = time.monotonic()
+    with open(log, "w") as f:
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT)
+    return rc, time.monotonic() - t0
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("kind", choices=["study", "suite"])
+    ap.add_argument("campaign", nargs="?")
+    ap.add_argument("--tmdopt", required=True)
+    ap.add_argument("--kills", type=int, default=10)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--work", help="folder for the runs (default: a new temporary folder)")
+    args = ap.parse_args()
+    if args.kind == "suite" and not args.campaign:
+        ap.error("suite needs a CAMPAIGN")
+    work = args.work or tempfile.mkdtemp(prefix="tmdopt-kill-")
+    os.makedirs(work, exist_ok=True)
+    reference = os.path.join(work, "reference")
+    rc, full_s = run(command(args, reference), os.path.join(work, "reference.log"))
+    if rc != 0:
+        sys.exit(f"kill_resume: the uninterrupted run failed (exit {rc}); see {work}/reference.log")
+    print(f"kill_resume: uninterrupted {args.kind} took {full_s:.1f} s; outputs in {reference}")
+    rng = random.Random(args.seed)
+    failures = 0
+    for i in range(args.kills):
+        out = os.path.join(work, f"kill{i}")
+        delay = rng.uniform(0.05, 0.95) * full_s
+        with open(os.path.join(work, f"kill{i}.log"), "w") as f:
+            p = subprocess.Popen(command(args, out), stdout=f, stderr=subprocess.STDOUT)
+            try:
+                p.wait(timeout=delay)
+            except subprocess.TimeoutExpired:
+                p.send_signal(signal.SIGKILL)
+                p.wait()
+        killed = p.returncode == -signal.SIGKILL
+        journal = os.path.exists(os.path.join(out, "journal.sqlite"))
+        resumes, rc, resume_s = 0, 1, 0.0
+        while rc != 0 and resumes < 3:
+            resumes += 1
+            rc, resume_s = run(command(args, out) + ["--resume"], os.path.join(work, f"kill{i}.resume.log"))
+        problems, compared = check_ranks.compare(reference, out, f"kill {i}")
+        if rc != 0:
+            problems.append(f"kill {i}: the resume failed (exit {rc}); see {work}/kill{i}.resume.log")
+        status = "OK" if not problems else "DIFFERS"
+        print(f"kill {i}: after {delay:.1f} s ({'killed' if killed else 'had finished'}, journal "
+              f"{'kept' if journal else 'absent'}); resume {resume_s:.1f} s; {compared} files compared: {status}")
+        for line in problems:
+            print("  " + line)
+        failures += bool(problems)
+    print(f"kill_resume: {args.kills - failures} of {args.kills} killed runs resumed to the uninterrupted outputs")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
