@@ -5,13 +5,15 @@ Usage: scripts/bbob_readme_table.py results/bbob/statistics.json [--restarts]
 
 Per dimension and bbob group: the fraction of (function, target, run) triples reached within the budget
 (the last point of each ECDF; with --restarts the ECDF with simulated restarts at the budget), for the best
-of the paper's methods, the best NLopt peer, random search, and VAPS against PS; then the cell counts and
-the final-target (1e-8) success counts of VAPS against PS.
+of the paper's methods, the best peer (NLopt and pagmo), CMA-ES with IPOP restarts (when the campaign has
+it: the CMA-ES of COCO's literature), random search, and VAPS against PS; then the cell counts and the
+final-target (1e-8) success counts of VAPS against PS.
 """
 import json
 import sys
 
 PAPER = ["sweep", "grid:points=0", "boundary_grid:points=0", "ga", "ps", "vaps"]
+CMAES = "restart:inner=[pagmo_cmaes],policy=ipop"
 GROUPS = ["f1-5", "f6-9", "f10-14", "f15-19", "f20-24", "all"]
 
 
@@ -33,10 +35,12 @@ def main(argv):
     curves = {(c["optimizer"], c["dimension"], c["group"]): c
               for c in s["ecdf_simulated_restarts" if restarts else "ecdf"]}
     optimizers = s["optimizers"]
-    peers = [o for o in optimizers if o.startswith("nlopt_")]
+    peers = [o for o in optimizers if o not in PAPER and o != "random"]
+    cmaes = CMAES in optimizers
     dims = sorted({d for _, d, _ in curves})
-    print("| D | group | best paper method | best peer | random | VAPS vs PS |")
-    print("|---|---|---|---|---|---|")
+    print("| D | group | best paper method | best peer |" + (" CMA-ES IPOP |" if cmaes else "") +
+          " random | VAPS vs PS |")
+    print("|---|---|---|---|" + ("---|" if cmaes else "") + "---|---|")
     vaps_ahead = ps_ahead = equal = 0
     for d in dims:
         for g in GROUPS:
@@ -44,8 +48,10 @@ def main(argv):
             v = {o: at_budget(curves[(o, d, g)], budget_x) for o in optimizers}
             bp = max((o for o in PAPER if o in v), key=lambda o: v[o])
             bq = max(peers, key=lambda o: v[o])
-            print(f"| {d} | {g} | `{bp}` {v[bp]:.3f} | `{bq}` {v[bq]:.3f} | {v['random']:.3f} | "
-                  f"{v['vaps']:.3f} vs {v['ps']:.3f} |")
+            shown_bq = "CMA-ES IPOP" if bq == CMAES else bq
+            print(f"| {d} | {g} | `{bp}` {v[bp]:.3f} | `{shown_bq}` {v[bq]:.3f} | " +
+                  (f"{v[CMAES]:.3f} | " if cmaes else "") +
+                  f"{v['random']:.3f} | {v['vaps']:.3f} vs {v['ps']:.3f} |")
             if g != "all":
                 if round(v["vaps"], 3) > round(v["ps"], 3):
                     vaps_ahead += 1
