@@ -29,16 +29,24 @@ std::atomic<bool> g_graceful{false};
 std::atomic<int> g_stop_signal{0};
 std::atomic<unsigned> g_grace_s{0};
 
-void cleanup_and_die(int sig) {
+[[noreturn]] void cleanup_and_die(int sig) {
   for (auto& s : g_temp_slots)
     if (s.state.load(std::memory_order_acquire) == 2) ::unlink(s.path);
   for (auto& c : g_children) {
     const pid_t pid = c.load(std::memory_order_acquire);
     if (pid > 0) ::kill(pid, SIGTERM);
   }
-  // Die of the signal itself, so that the parent shell sees it (128 + sig) and stops a script.
+  // Die of the signal itself, so that the parent shell sees it (128 + sig) and stops a script. Called from
+  // a handler whose mask blocks `sig` (a second signal, or SIGALRM's handler), raise() alone would only
+  // leave it pending and return into the handler; unblocking it delivers it now (sigprocmask(2) is
+  // async-signal-safe). _exit is the fallback should the default action somehow not end the process.
   std::signal(sig, SIG_DFL);
+  sigset_t only;
+  sigemptyset(&only);
+  sigaddset(&only, sig);
   std::raise(sig);
+  ::sigprocmask(SIG_UNBLOCK, &only, nullptr);
+  ::_exit(128 + sig);
 }
 
 void say(const char* text) {
