@@ -129,9 +129,11 @@ void Progress::print(bool force) {
   const double left = d > 0 && planned_ > d
                           ? elapsed / static_cast<double>(d) * static_cast<double>(planned_ - d)
                           : (planned_ <= d ? 0.0 : NAN);
-  std::string tail = " (" + std::to_string(failed_locked()) + " failed evaluations), " + format_duration(elapsed) + " elapsed, ~" + format_duration(left) + " left";
+  std::string tail = " (" + std::to_string(failed_locked()) + " failed evaluations), " +
+                     format_duration(elapsed) + " elapsed, ~" + format_duration(left) + " left";
   if (!options_.bar) {
-    out_ << options_.label << ": [" << stage_ << "] " << d << "/" << planned_ << " " << options_.unit;
+    out_ << options_.label << ": " << (stage_.empty() ? std::string() : "[" + stage_ + "] ") << d << "/"
+         << planned_ << " " << options_.unit;
     if (std::isfinite(best_)) out_ << ", best " << best_;
     out_ << tail << std::endl;
     return;
