@@ -13,7 +13,7 @@
 #include "experiment/coco_export.hpp"
 #include "experiment/ioh_export.hpp"
 #include "experiment/run_codec.hpp"
-#include "journal/result_codec.hpp"
+#include "journal/journal.hpp"
 #include "optim/distributed_jobs.hpp"
 #include "optim/json_io.hpp"
 #include "optim/progress.hpp"
@@ -153,12 +153,23 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
         std::to_string(k) + "|" + req.problem + "|" + ospec + "|seed " + std::to_string(job.seed);
     std::optional<std::string> recorded = journal ? journal->finished(key) : std::nullopt;
     if (recorded && campaign.run_files && !fs::exists(out / job.file)) recorded.reset();  // its file is gone
+    if (recorded) {
+      // What the campaign keeps of a run (its summary and history; its file is on disk), exactly as it
+      // was delivered the first time: not the whole Result, whose trace would make a bbob campaign's
+      // journal gigabytes.
+      try {
+        return decode_run(*recorded);
+      } catch (const std::exception& e) {
+        throw journal::JournalError("journal: run '" + key + "': unreadable record (" + e.what() +
+                                    "); start again with --overwrite");
+      }
+    }
     std::unique_ptr<journal::RunLog> run_log;
     optim::RunOutcome outcome;
-    if (recorded) {
-      outcome.result = journal::decode_result(*recorded);
-    } else {
-      if (journal) run_log = journal->begin_run(key);
+    {
+      // Only costly evaluations are journaled (journal.hpp, Evaluations::kCostly): an interrupted run of
+      // cheap ones is computed again on resume.
+      if (journal) run_log = journal->begin_run(key, journal::Journal::Evaluations::kCostly);
       req.log = run_log.get();
       std::unique_ptr<optim::Problem> own;
       if (!p.instance->thread_safe() && threads > 1) own = problems.create(p.meta.spec);
@@ -196,7 +207,12 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     h.budget = req.max_evaluations;
     record_trace(h, r.trace);
 
-    if (campaign.run_files && !recorded) {
+    if (run_log) {  // journaled once its run file is written (deliver, below): the run as delivered, its
+                    // file's content aside (FinishedRun without its record; decode_run above restores it)
+      run_logs[k] = std::move(run_log);
+      encoded_results[k] = encode_run(done);
+    }
+    if (campaign.run_files) {
       outcome.record["campaign"] = campaign.name;
       outcome.record["suite"] = p.meta.suite;
       outcome.record["instance"] = p.meta.instance_label;
@@ -204,10 +220,6 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
       outcome.record["evaluations_to_target"] =
           s.evaluations_to_target ? nlohmann::json(*s.evaluations_to_target) : nlohmann::json(nullptr);
       done.record = std::move(outcome.record);
-    }
-    if (run_log) {  // journaled once its run file is written (deliver, below): the run's result, exactly
-      run_logs[k] = std::move(run_log);
-      encoded_results[k] = journal::encode_result(r);
     }
     return done;
   };

@@ -43,7 +43,8 @@ std::string point_key(const optim::Point& x) {
 
 std::vector<double> doubles_of(const std::string& bytes) {
   std::vector<double> v(bytes.size() / sizeof(double));
-  if (!v.empty()) std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));  // data() may be null when empty
+  if (!v.empty())
+    std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));  // data() may be null when empty
   return v;
 }
 }  // namespace
@@ -63,8 +64,13 @@ JournalIdentity journal_identity(const std::string& command, nlohmann::json conf
 
 // ---- RunLog ----
 
-RunLog::RunLog(Journal& journal, std::string run, std::vector<optim::LoggedEvaluation> recorded)
-    : journal_(journal), run_(std::move(run)), recorded_(std::move(recorded)), next_seq_(recorded_.size()) {
+RunLog::RunLog(Journal& journal, std::string run, std::vector<optim::LoggedEvaluation> recorded,
+               bool costly_only)
+    : journal_(journal),
+      run_(std::move(run)),
+      recorded_(std::move(recorded)),
+      next_seq_(recorded_.size()),
+      undecided_(costly_only && recorded_.empty()) {
   for (std::size_t i = 0; i < recorded_.size(); ++i) by_point_[point_key(recorded_[i].x)].push_back(i);
 }
 
@@ -80,11 +86,21 @@ std::optional<optim::LoggedEvaluation> RunLog::replay(const optim::Point& x) {
 }
 
 void RunLog::record(const optim::LoggedEvaluation& e) {
-  pending_.push_back(e);
+  if (!off_) pending_.push_back(e);
 }
 
 void RunLog::commit() {
   if (pending_.empty()) return;
+  if (undecided_) {  // Journal::Evaluations::kCostly: journal this run's evaluations, or none of them
+    undecided_ = false;
+    double cost_s = 0.0;
+    for (const auto& e : pending_) cost_s += e.cost_s;
+    if (cost_s < Journal::kMinJournaledCostS * static_cast<double>(pending_.size())) {
+      off_ = true;
+      pending_.clear();
+      return;
+    }
+  }
   journal_.append(run_, next_seq_, pending_);
   next_seq_ += pending_.size();
   pending_.clear();
@@ -231,9 +247,10 @@ std::vector<optim::LoggedEvaluation> Journal::evaluations(const std::string& run
   return evaluations_locked(run);
 }
 
-std::unique_ptr<RunLog> Journal::begin_run(const std::string& run) {
+std::unique_ptr<RunLog> Journal::begin_run(const std::string& run, Evaluations which) {
   std::lock_guard<std::mutex> lock(mutex_);
-  return std::unique_ptr<RunLog>(new RunLog(*this, run, evaluations_locked(run)));
+  return std::unique_ptr<RunLog>(
+      new RunLog(*this, run, evaluations_locked(run), which == Evaluations::kCostly));
 }
 
 void Journal::append(const std::string& run, std::uint64_t first_seq,

@@ -68,7 +68,7 @@ class RunLog : public optim::EvaluationLog {
 
  private:
   friend class Journal;
-  RunLog(Journal& journal, std::string run, std::vector<optim::LoggedEvaluation> recorded);
+  RunLog(Journal& journal, std::string run, std::vector<optim::LoggedEvaluation> recorded, bool costly_only);
 
   Journal& journal_;
   std::string run_;
@@ -77,6 +77,8 @@ class RunLog : public optim::EvaluationLog {
   std::size_t replayed_ = 0;
   std::vector<optim::LoggedEvaluation> pending_;  ///< recorded since the last commit
   std::uint64_t next_seq_ = 0;
+  bool undecided_ = false;  ///< Evaluations::kCostly before the first commit
+  bool off_ = false;        ///< decided: this run's evaluations are not journaled
 };
 
 class Journal {
@@ -105,8 +107,22 @@ class Journal {
   /// The recorded result of `run` when it finished, else nullopt. The first question about a key: each
   /// run's key may be asked once per process (a second run with the same key is an error).
   std::optional<std::string> finished(const std::string& run);
-  /// The log of an unfinished run (its recorded evaluations, if any, ready to be replayed).
-  std::unique_ptr<RunLog> begin_run(const std::string& run);
+  /// Which evaluations a run's log journals.
+  enum class Evaluations {
+    kAll,  ///< every one (the study: its figures are rebuilt from a finished run's evaluations)
+    /// only when they are worth it: a run whose first committed batch cost less than
+    /// kMinJournaledCostS per evaluation (mean of the problem's own cost_s) journals none of its
+    /// evaluations — on resume an interrupted run is computed again from its seed, which gives the same
+    /// values faster than reading them back (a bbob evaluation is ~1 µs, a journal row ~10 µs and ~100
+    /// bytes per variable-sized point). The decision is made once per run, before anything of it is
+    /// written, so a run's journaled evaluations are always its first ones.
+    kCostly,
+  };
+  /// Mean seconds per evaluation from which Evaluations::kCostly journals a run's evaluations.
+  static constexpr double kMinJournaledCostS = 1e-3;
+  /// The log of an unfinished run (its recorded evaluations, if any, ready to be replayed). A run that
+  /// has recorded evaluations keeps journaling them, whatever `which`.
+  std::unique_ptr<RunLog> begin_run(const std::string& run, Evaluations which = Evaluations::kAll);
   /// Commits the run's last evaluations and records it as finished with `payload` (its encoded result);
   /// with keep_evaluations false its evaluation rows are dropped (the result holds its trace). Throws
   /// JournalError when recorded evaluations of the run were never asked for on replay (the optimiser

@@ -10,11 +10,12 @@ tests/mpi/check_ranks.py: JSON without provenance and wall times, Markdown witho
 
 Usage:
   scripts/kill_resume.py --tmdopt build/bin/tmdopt study [--kills 10] [--seed 1]   # tmdopt study --quick
-  scripts/kill_resume.py --tmdopt build/bin/tmdopt suite CAMPAIGN [--kills 10]
+  scripts/kill_resume.py --tmdopt build/bin/tmdopt suite CAMPAIGN.json [--kills 10]   (its "out" replaced)
 Prints one line per kill (delay, whether the journal held work, the resume's wall time) and exits 1 on any
 difference.
 """
 import argparse
+import json
 import os
 import random
 import signal
@@ -27,16 +28,25 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(
 import check_ranks  # noqa: E402  (the one comparison of outputs, shared with the MPI check)
 
 
-def command(args, out):
+def command(args, here):
+    """The command for a run whose folder is `here`/out; it runs with `here` as its working directory, so
+    that every run names its output folder alike ("out") and the outputs can be compared as they are."""
+    tmdopt = os.path.abspath(args.tmdopt)
     if args.kind == "study":
-        return [args.tmdopt, "study", "--quick", "--no-plots", "--out", out]
-    return [args.tmdopt, "suite", args.campaign, "--no-plots", "--out", out]
+        return [tmdopt, "study", "--quick", "--no-plots", "--out", "out"]
+    with open(args.campaign) as f:
+        campaign = json.load(f)
+    campaign["out"] = "out"
+    os.makedirs(here, exist_ok=True)
+    with open(os.path.join(here, "campaign.json"), "w") as f:
+        json.dump(campaign, f)
+    return [tmdopt, "suite", "campaign.json", "--no-plots"]
 
 
-def run(cmd, log):
+def run(cmd, here, log):
     t0 = time.monotonic()
     with open(log, "w") as f:
-        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT)
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=here)
     return rc, time.monotonic() - t0
 
 
@@ -53,18 +63,22 @@ def main():
         ap.error("suite needs a CAMPAIGN")
     work = args.work or tempfile.mkdtemp(prefix="tmdopt-kill-")
     os.makedirs(work, exist_ok=True)
-    reference = os.path.join(work, "reference")
-    rc, full_s = run(command(args, reference), os.path.join(work, "reference.log"))
+    here = os.path.join(work, "reference")
+    os.makedirs(here, exist_ok=True)
+    reference = os.path.join(here, "out")
+    rc, full_s = run(command(args, here), here, os.path.join(work, "reference.log"))
     if rc != 0:
         sys.exit(f"kill_resume: the uninterrupted run failed (exit {rc}); see {work}/reference.log")
     print(f"kill_resume: uninterrupted {args.kind} took {full_s:.1f} s; outputs in {reference}")
     rng = random.Random(args.seed)
     failures = 0
     for i in range(args.kills):
-        out = os.path.join(work, f"kill{i}")
+        here = os.path.join(work, f"kill{i}")
+        os.makedirs(here, exist_ok=True)
+        out = os.path.join(here, "out")
         delay = rng.uniform(0.05, 0.95) * full_s
         with open(os.path.join(work, f"kill{i}.log"), "w") as f:
-            p = subprocess.Popen(command(args, out), stdout=f, stderr=subprocess.STDOUT)
+            p = subprocess.Popen(command(args, here), stdout=f, stderr=subprocess.STDOUT, cwd=here)
             try:
                 p.wait(timeout=delay)
             except subprocess.TimeoutExpired:
@@ -75,7 +89,8 @@ def main():
         resumes, rc, resume_s = 0, 1, 0.0
         while rc != 0 and resumes < 3:
             resumes += 1
-            rc, resume_s = run(command(args, out) + ["--resume"], os.path.join(work, f"kill{i}.resume.log"))
+            rc, resume_s = run(command(args, here) + ["--resume"], here,
+                               os.path.join(work, f"kill{i}.resume.log"))
         problems, compared = check_ranks.compare(reference, out, f"kill {i}")
         if rc != 0:
             problems.append(f"kill {i}: the resume failed (exit {rc}); see {work}/kill{i}.resume.log")

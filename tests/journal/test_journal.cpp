@@ -142,6 +142,40 @@ TEST(Journal, ReplaysAnInterruptedRunToTheUninterruptedResult) {
   }
 }
 
+/// A log of `n` evaluations that each cost `cost_s`, committed as one batch, then reopened.
+std::size_t journaled_after(const fs::path& dir, Journal::Evaluations which, double cost_s, std::size_t n) {
+  {
+    Journal j(dir.string(), identity(10), Journal::Mode::kFresh);
+    auto log = j.begin_run("run", which);
+    for (std::size_t i = 0; i < n; ++i) {
+      optim::LoggedEvaluation e;
+      e.x = {static_cast<double>(i), 0.0, 0.0};
+      e.f = static_cast<double>(i);
+      e.cost_s = cost_s;
+      log->record(e);
+    }
+    log->commit();
+    optim::LoggedEvaluation later;  // a later batch follows the first one's decision
+    later.x = {9.0, 9.0, 9.0};
+    log->record(later);
+    log->commit();
+  }
+  Journal j(dir.string(), identity(10), Journal::Mode::kResume);
+  return j.begin_run("run")->recorded();
+}
+
+// Evaluations::kCostly: a run whose first batch costs under kMinJournaledCostS per evaluation journals none
+// of its evaluations (recomputing them is faster than reading them back); at or above, every one, as kAll.
+TEST(Journal, CheapEvaluationsAreNotJournaledWhenOnlyCostlyOnesAreAskedFor) {
+  const fs::path dir = scratch("costly");
+  const double limit = Journal::kMinJournaledCostS;
+  EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kCostly, 1e-6, 4), 0u);           // a bbob evaluation
+  EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kCostly, 0.999 * limit, 4), 0u);  // just under
+  EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kCostly, limit, 4), 5u);          // at the limit
+  EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kCostly, 0.05, 4), 5u);           // a simulation
+  EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kAll, 1e-6, 4), 5u);              // the study's rule
+}
+
 TEST(Journal, FinishedRunIsRestoredAndItsKeyAskedOnce) {
   const fs::path dir = scratch("finished");
   CountingSphere p;
