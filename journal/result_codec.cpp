@@ -72,7 +72,7 @@ optim::Result decode_result(const std::string& bytes) {
     e.error = in.get_string();
     r.trace.push_back(std::move(e));
   }
-  if (!in.at_end()) throw JournalError("journal: a run result with trailing bytes");
+  if (!in.done()) throw JournalError("journal: a run result with trailing bytes");
   return r;
 }
 
