@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "parallel/bytes.hpp"
+#include "optim/result_codec.hpp"
 
 namespace tmdopt::experiment {
 
@@ -55,9 +55,7 @@ std::string encode_run(const FinishedRun& run) {
   for (const Step& st : h.steps) w.put(st);
   w.put<std::uint64_t>(h.samples.size());
   for (const Sample& sa : h.samples) w.put(sa);
-  const std::vector<std::uint8_t> cbor =
-      run.record.is_null() ? std::vector<std::uint8_t>{} : nlohmann::json::to_cbor(run.record);
-  w.put_string(std::string(cbor.begin(), cbor.end()));
+  optim::put_json_cbor(w, run.record);
   return w.take();
 }
 
@@ -94,8 +92,7 @@ FinishedRun decode_run(const std::string& bytes) {
   for (Step& st : h.steps) st = in.get<Step>();
   h.samples.resize(in.get<std::uint64_t>());
   for (Sample& sa : h.samples) sa = in.get<Sample>();
-  const std::string cbor = in.get_string();
-  if (!cbor.empty()) run.record = nlohmann::json::from_cbor(cbor.begin(), cbor.end());
+  run.record = optim::get_json_cbor(in);
   if (!in.done()) throw std::runtime_error("experiment: a finished run's message has trailing bytes");
   return run;
 }

@@ -5,21 +5,21 @@ namespace tmdopt::optim {
 using parallel::ByteReader;
 using parallel::ByteWriter;
 
-void put_point(ByteWriter& w, const Point& x) {
-  w.put<std::uint64_t>(x.size());
-  for (double v : x) w.put(v);
+void put_json_cbor(ByteWriter& w, const nlohmann::json& j) {
+  const std::vector<std::uint8_t> cbor =
+      j.is_null() ? std::vector<std::uint8_t>{} : nlohmann::json::to_cbor(j);
+  w.put_string(std::string(cbor.begin(), cbor.end()));
 }
 
-Point get_point(ByteReader& in) {
-  Point x(in.get<std::uint64_t>());
-  for (double& v : x) v = in.get<double>();
-  return x;
+nlohmann::json get_json_cbor(ByteReader& in) {
+  const std::string cbor = in.get_string();
+  return cbor.empty() ? nlohmann::json() : nlohmann::json::from_cbor(cbor.begin(), cbor.end());
 }
 
 void put_result(ByteWriter& w, const Result& r) {
   w.put_string(r.optimizer);
   w.put_string(r.problem);
-  put_point(w, r.best_x);
+  w.put_doubles(r.best_x);
   w.put(r.best_f);
   w.put(r.evaluations);
   w.put(r.unique_evaluations);
@@ -32,7 +32,7 @@ void put_result(ByteWriter& w, const Result& r) {
   w.put<std::uint64_t>(r.trace.size());
   for (const TraceEntry& e : r.trace) {
     w.put(e.index);
-    put_point(w, e.x);
+    w.put_doubles(e.x);
     w.put(e.f);
     w.put(e.best_f);
     w.put(e.elapsed_s);
@@ -40,16 +40,14 @@ void put_result(ByteWriter& w, const Result& r) {
     w.put(e.cached);
     w.put_string(e.error);
   }
-  const std::vector<std::uint8_t> cbor =
-      r.details.is_null() ? std::vector<std::uint8_t>{} : nlohmann::json::to_cbor(r.details);
-  w.put_string(std::string(cbor.begin(), cbor.end()));
+  put_json_cbor(w, r.details);
 }
 
 Result get_result(ByteReader& in) {
   Result r;
   r.optimizer = in.get_string();
   r.problem = in.get_string();
-  r.best_x = get_point(in);
+  r.best_x = in.get_doubles();
   r.best_f = in.get<double>();
   r.evaluations = in.get<std::uint64_t>();
   r.unique_evaluations = in.get<std::uint64_t>();
@@ -62,7 +60,7 @@ Result get_result(ByteReader& in) {
   r.trace.resize(in.get<std::uint64_t>());
   for (TraceEntry& e : r.trace) {
     e.index = in.get<std::uint64_t>();
-    e.x = get_point(in);
+    e.x = in.get_doubles();
     e.f = in.get<double>();
     e.best_f = in.get<double>();
     e.elapsed_s = in.get<double>();
@@ -70,8 +68,7 @@ Result get_result(ByteReader& in) {
     e.cached = in.get<bool>();
     e.error = in.get_string();
   }
-  const std::string cbor = in.get_string();
-  if (!cbor.empty()) r.details = nlohmann::json::from_cbor(cbor.begin(), cbor.end());
+  r.details = get_json_cbor(in);
   return r;
 }
 

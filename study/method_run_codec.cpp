@@ -16,7 +16,7 @@ std::string encode_method_run(const MethodRun& run, const ResponseRecorder& reco
   w.put_string(run.figure);
   w.put(run.seed);
   optim::put_result(w, run.result);
-  optim::put_point(w, run.design);
+  w.put_doubles(run.design);
   w.put(run.response);
   w.put(run.rates);
   for (const optim::TraceEntry& e : run.result.trace) {
@@ -35,7 +35,7 @@ MethodRun decode_method_run(const std::string& bytes, const ResponseRecorder& re
   run.figure = in.get_string();
   run.seed = in.get<std::uint64_t>();
   run.result = optim::get_result(in);
-  run.design = optim::get_point(in);
+  run.design = in.get_doubles();
   run.response = in.get<problems::PeakResponse>();
   run.rates = in.get<DampingRates>();
   for (const optim::TraceEntry& e : run.result.trace)
