@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "base/json_text.hpp"
+#include "experiment/export_files.hpp"
 #include "experiment/strict_data.hpp"
 #include "optim/campaign.hpp"
 #include "optim/json_io.hpp"
@@ -81,9 +82,6 @@ std::vector<std::vector<std::vector<double>>> data_runs(const fs::path& p) {
   return runs;
 }
 
-/// Largest count read back (evaluations, instances): exact in a double.
-constexpr double kMaxDataCount = 9007199254740992.0;
-
 /// A data row's evaluation count (column 1): a whole number in [0, 2^53], not a real cast blindly.
 std::uint64_t evaluations_of(double v, const fs::path& p) {
   if (!(v >= 0 && v <= kMaxDataCount && v == std::floor(v)))
@@ -96,53 +94,44 @@ std::uint64_t evaluations_of(double v, const fs::path& p) {
 std::vector<std::string> write_coco(const std::vector<RunHistory>& runs, const std::string& dir,
                                     const std::vector<std::pair<std::string, std::string>>& folders) {
   std::vector<std::string> written;
-  for (const auto& [optimizer, folder] : folders) {
-    const BbobRunsByFunction by = bbob_runs_of(runs, optimizer);  // function → dimension → runs
-    const fs::path root = fs::path(dir) / folder;
-    for (const auto& [f, dims] : by) {
-      const std::uint64_t first = dims.begin()->second.front()->instance;
-      const std::string suffix = "_i" + std::to_string(first);
-      std::string info;
-      for (const auto& [d, list] : dims) {
-        const std::string stem = "data_f" + std::to_string(f) + "/bbobexp_f" + std::to_string(f) + "_DIM" +
-                                 std::to_string(d) + suffix;
-        if (!info.empty()) info += "\n";
-        info += "suite = 'bbob', funcId = " + std::to_string(f) + ", DIM = " + std::to_string(d) +
-                ", Precision = 1.000e-08, algId = '" + folder +
-                "', coco_version = '', logger = 'bbob', data_format = 'bbob-new2'\n";
-        info += "% tmdopt optimizer " + optimizer + "\n";
-        info += stem + ".dat";
-        std::string dat, tdat, rdat;
-        for (const RunHistory* h : list) {
-          const double fopt = *h->f_opt;
-          char entry[64];
-          std::snprintf(entry, sizeof entry, ", %lu:%lu|%.1e", static_cast<unsigned long>(h->instance),
-                        static_cast<unsigned long>(h->evaluations), h->best_f - fopt);
-          info += entry;
-          dat += header_line(fopt);
-          tdat += header_line(fopt);
-          rdat += header_line(fopt);
-          for (const Step& s : h->steps) dat += row(s.evaluation, s.best_f - fopt, s.best_f, s.best_f);
-          const auto triggers = coco_evaluation_triggers(h->evaluations, h->dimension);
-          for (const Sample& s : h->samples) {
-            // the logger's closing row (the last evaluation, when no trigger wrote it) logs the best f
-            const bool closing = !std::binary_search(triggers.begin(), triggers.end(), s.evaluation);
-            tdat += row(s.evaluation, s.best_f - fopt, closing ? s.best_f : s.f, s.best_f);
-          }
-        }
-        const std::pair<const char*, const std::string*> files[] = {
-            {".dat", &dat}, {".tdat", &tdat}, {".rdat", &rdat}};
-        for (const auto& [ext, text] : files) {
-          const std::string path = (root / (stem + ext)).string();
-          optim::ensure_writable_directory(fs::path(path).parent_path().string());
-          optim::write_text_atomic(path, *text);
-          written.push_back(path);
+  for (const auto& [optimizer, folder, root, f, dims] : bbob_function_runs(runs, dir, folders)) {
+    const std::uint64_t first = dims.begin()->second.front()->instance;
+    const std::string suffix = "_i" + std::to_string(first);
+    std::string info;
+    for (const auto& [d, list] : dims) {
+      const std::string stem = "data_f" + std::to_string(f) + "/bbobexp_f" + std::to_string(f) + "_DIM" +
+                               std::to_string(d) + suffix;
+      if (!info.empty()) info += "\n";
+      info += "suite = 'bbob', funcId = " + std::to_string(f) + ", DIM = " + std::to_string(d) +
+              ", Precision = 1.000e-08, algId = '" + folder +
+              "', coco_version = '', logger = 'bbob', data_format = 'bbob-new2'\n";
+      info += "% tmdopt optimizer " + optimizer + "\n";
+      info += stem + ".dat";
+      std::string dat, tdat, rdat;
+      for (const RunHistory* h : list) {
+        const double fopt = *h->f_opt;
+        char entry[64];
+        std::snprintf(entry, sizeof entry, ", %lu:%lu|%.1e", static_cast<unsigned long>(h->instance),
+                      static_cast<unsigned long>(h->evaluations), h->best_f - fopt);
+        info += entry;
+        dat += header_line(fopt);
+        tdat += header_line(fopt);
+        rdat += header_line(fopt);
+        for (const Step& s : h->steps) dat += row(s.evaluation, s.best_f - fopt, s.best_f, s.best_f);
+        const auto triggers = coco_evaluation_triggers(h->evaluations, h->dimension);
+        for (const Sample& s : h->samples) {
+          // the logger's closing row (the last evaluation, when no trigger wrote it) logs the best f
+          const bool closing = !std::binary_search(triggers.begin(), triggers.end(), s.evaluation);
+          tdat += row(s.evaluation, s.best_f - fopt, closing ? s.best_f : s.f, s.best_f);
         }
       }
-      const std::string info_path = (root / ("bbobexp_f" + std::to_string(f) + suffix + ".info")).string();
-      optim::write_text_atomic(info_path, info + "\n");
-      written.push_back(info_path);
+      const std::pair<const char*, const std::string*> files[] = {
+          {".dat", &dat}, {".tdat", &tdat}, {".rdat", &rdat}};
+      for (const auto& [ext, text] : files) write_data_file((root / (stem + ext)).string(), *text, written);
     }
+    const std::string info_path = (root / ("bbobexp_f" + std::to_string(f) + suffix + ".info")).string();
+    optim::write_text_atomic(info_path, info + "\n");
+    written.push_back(info_path);
   }
   return written;
 }

@@ -11,6 +11,7 @@
 
 #include "base/json_text.hpp"
 #include "experiment/bbob_suite.hpp"
+#include "experiment/export_files.hpp"
 #include "experiment/strict_data.hpp"
 #include "optim/campaign.hpp"
 #include "optim/json_io.hpp"
@@ -30,68 +31,57 @@ std::string read_text(const fs::path& p) {
 std::vector<std::string> write_ioh(const std::vector<RunHistory>& runs, const std::string& dir,
                                    const std::vector<std::pair<std::string, std::string>>& folders) {
   std::vector<std::string> written;
-  for (const auto& [optimizer, folder] : folders) {
-    const BbobRunsByFunction by = bbob_runs_of(runs, optimizer);  // function → dimension → runs
-    const fs::path root = fs::path(dir) / folder;
-    for (const auto& [f, dims] : by) {
-      const std::string name = bbob_function_name(f);
-      const std::string data_dir = "data_f" + std::to_string(f) + "_" + name;
-      nlohmann::json scenarios = nlohmann::json::array();
-      for (const auto& [d, list] : dims) {
-        const std::string rel =
-            data_dir + "/IOHprofiler_f" + std::to_string(f) + "_DIM" + std::to_string(d) + ".dat";
-        std::string dat;
-        nlohmann::json jruns = nlohmann::json::array();
-        for (const RunHistory* h : list) {
-          const double fopt = *h->f_opt;
-          dat += "evaluations raw_y\n";
-          char buf[64];
-          for (const Step& s : h->steps) {
-            std::snprintf(buf, sizeof buf, "%lu %.16e\n", static_cast<unsigned long>(s.evaluation),
-                          s.best_f - fopt);
-            dat += buf;
-          }
-          if (h->steps.empty() || h->steps.back().evaluation < h->evaluations) {  // the closing row
-            std::snprintf(buf, sizeof buf, "%lu %.16e\n", static_cast<unsigned long>(h->evaluations),
-                          h->best_f - fopt);
-            dat += buf;
-          }
-          const std::uint64_t best_at = h->steps.empty() ? 0 : h->steps.back().evaluation;
-          jruns.push_back({{"instance", h->instance},
-                           {"evals", h->evaluations},
-                           {"best",
-                            {{"evals", best_at},
-                             {"y", optim::json_number(h->best_f - fopt)},
-                             {"x", nlohmann::json::array()}}}});
+  for (const auto& [optimizer, folder, root, f, dims] : bbob_function_runs(runs, dir, folders)) {
+    const std::string name = bbob_function_name(f);
+    const std::string data_dir = "data_f" + std::to_string(f) + "_" + name;
+    nlohmann::json scenarios = nlohmann::json::array();
+    for (const auto& [d, list] : dims) {
+      const std::string rel =
+          data_dir + "/IOHprofiler_f" + std::to_string(f) + "_DIM" + std::to_string(d) + ".dat";
+      std::string dat;
+      nlohmann::json jruns = nlohmann::json::array();
+      for (const RunHistory* h : list) {
+        const double fopt = *h->f_opt;
+        dat += "evaluations raw_y\n";
+        char buf[64];
+        for (const Step& s : h->steps) {
+          std::snprintf(buf, sizeof buf, "%lu %.16e\n", static_cast<unsigned long>(s.evaluation),
+                        s.best_f - fopt);
+          dat += buf;
         }
-        const std::string path = (root / rel).string();
-        optim::ensure_writable_directory(fs::path(path).parent_path().string());
-        optim::write_text_atomic(path, dat);
-        written.push_back(path);
-        scenarios.push_back({{"dimension", d}, {"path", rel}, {"runs", jruns}});
+        if (h->steps.empty() || h->steps.back().evaluation < h->evaluations) {  // the closing row
+          std::snprintf(buf, sizeof buf, "%lu %.16e\n", static_cast<unsigned long>(h->evaluations),
+                        h->best_f - fopt);
+          dat += buf;
+        }
+        const std::uint64_t best_at = h->steps.empty() ? 0 : h->steps.back().evaluation;
+        jruns.push_back({{"instance", h->instance},
+                         {"evals", h->evaluations},
+                         {"best",
+                          {{"evals", best_at},
+                           {"y", optim::json_number(h->best_f - fopt)},
+                           {"x", nlohmann::json::array()}}}});
       }
-      const nlohmann::json meta = {
-          {"version", "0.3.5"},
-          {"suite", "BBOB"},
-          {"function_id", f},
-          {"function_name", name},
-          {"maximization", false},
-          {"algorithm", {{"name", folder}, {"info", "tmdopt optimizer " + optimizer}}},
-          {"attributes", nlohmann::json::array({"evaluations", "raw_y"})},
-          {"scenarios", scenarios}};
-      const std::string meta_path =
-          (root / ("IOHprofiler_f" + std::to_string(f) + "_" + name + ".json")).string();
-      optim::write_json_atomic(meta_path, meta);
-      written.push_back(meta_path);
+      write_data_file((root / rel).string(), dat, written);
+      scenarios.push_back({{"dimension", d}, {"path", rel}, {"runs", jruns}});
     }
+    const nlohmann::json meta = {{"version", "0.3.5"},
+                                 {"suite", "BBOB"},
+                                 {"function_id", f},
+                                 {"function_name", name},
+                                 {"maximization", false},
+                                 {"algorithm", {{"name", folder}, {"info", "tmdopt optimizer " + optimizer}}},
+                                 {"attributes", nlohmann::json::array({"evaluations", "raw_y"})},
+                                 {"scenarios", scenarios}};
+    const std::string meta_path =
+        (root / ("IOHprofiler_f" + std::to_string(f) + "_" + name + ".json")).string();
+    optim::write_json_atomic(meta_path, meta);
+    written.push_back(meta_path);
   }
   return written;
 }
 
 namespace {
-/// Largest count read back (evaluations, instances): exact in a double.
-constexpr double kMaxDataCount = 9007199254740992.0;
-
 /// j[key] as a count: a non-negative integer up to `max` (nlohmann's get<int>() of 1e300 or of -1 would
 /// cast out of range or wrap).
 std::uint64_t count_in(const nlohmann::json& j, const char* key, const fs::path& file, double max) {

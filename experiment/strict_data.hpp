@@ -17,6 +17,9 @@
 
 namespace tmdopt::experiment {
 
+/// Largest count read back (evaluations, instances): exact in a double (2^53).
+inline constexpr double kMaxDataCount = 9007199254740992.0;
+
 /// folder / relative, after the checks above; InvalidInput naming `where` and the name otherwise.
 inline std::filesystem::path data_file_in(const std::filesystem::path& folder, const std::string& relative,
                                           const std::string& where) {
