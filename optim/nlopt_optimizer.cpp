@@ -273,17 +273,12 @@ void NloptOptimizer::initialize(const ProblemInfo& info) {
     for (std::size_t i = 0; i < n; ++i) start_[i] = 0.5 * (info.bounds.lower[i] + info.bounds.upper[i]);
   }
   info_ = info;
-  done_ = false;
-  stop_ = {};
+  clear_stop();
   calls_ = 0;
 }
 
-std::vector<Point> NloptOptimizer::ask() {
-  throw std::logic_error(owner() + ": nlopt_* optimisers run through run(); ask/tell is not available");
-}
-
-void NloptOptimizer::tell(const std::vector<Point>&, const std::vector<double>&) {
-  throw std::logic_error(owner() + ": nlopt_* optimisers run through run(); ask/tell is not available");
+std::string NloptOptimizer::no_ask_tell() const {
+  return owner() + ": nlopt_* optimisers run through run(); ask/tell is not available";
 }
 
 namespace {
@@ -390,28 +385,24 @@ StopInfo NloptOptimizer::run(Harness& harness, const ProblemInfo& info) {
   double f = HUGE_VAL;
   nlopt_srand(static_cast<unsigned long>(info_.seed));  // NLopt's RNG is global: seed right before the run
   const nlopt_result code = nlopt_optimize(opt.get(), x.data(), &f);
-  done_ = true;
   calls_ = ctx.calls;
 
   if (ctx.error) {
     try {
       std::rethrow_exception(ctx.error);
     } catch (const BudgetExhausted& e) {
-      stop_ = {e.reason(), e.what()};
+      finish({e.reason(), e.what()});
       throw;  // the driver records the budget stop
     } catch (const std::exception& e) {
-      stop_ = {Termination::kFailed,
-               who + ": " + e.what() + " (stopped" + after(harness.evaluations()) + ")"};
-      return stop_;
+      return finish(
+          {Termination::kFailed, who + ": " + e.what() + " (stopped" + after(harness.evaluations()) + ")"});
     } catch (...) {
-      stop_ = {Termination::kFailed,
-               who + ": unknown exception in the objective (stopped" + after(harness.evaluations()) + ")"};
-      return stop_;
+      return finish({Termination::kFailed, who + ": unknown exception in the objective (stopped" +
+                                               after(harness.evaluations()) + ")"});
     }
   }
   const char* msg = nlopt_get_errmsg(opt.get());
-  stop_ = nlopt_stop_info(code, o, harness.evaluations(), msg != nullptr ? msg : "");
-  return stop_;
+  return finish(nlopt_stop_info(code, o, harness.evaluations(), msg != nullptr ? msg : ""));
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -40,8 +40,8 @@
 #include <nlopt.h>
 #include <nlohmann/json.hpp>
 
+#include "optim/loop_owning_optimizer.hpp"
 #include "optim/nlopt_algorithms.hpp"
-#include "optim/optimizer.hpp"
 #include "optim/options.hpp"
 
 namespace tmdopt::optim {
@@ -87,8 +87,8 @@ OptionTable<NloptOptions> nlopt_option_table(const NloptAlgorithm& algorithm);
 StopInfo nlopt_stop_info(nlopt_result code, const NloptOptions& options, std::uint64_t evaluations,
                          const std::string& nlopt_message);
 
-/// Any NLopt algorithm of the table behind the optimiser contract.
-class NloptOptimizer : public Optimizer {
+/// Any NLopt algorithm of the table behind the optimiser contract (NLopt owns its loop: no ask/tell).
+class NloptOptimizer : public LoopOwningOptimizer {
  public:
   /// Validates `options` (InvalidOption). The table entry must outlive the optimiser (entries of
   /// nlopt_algorithms() live for the program).
@@ -99,12 +99,6 @@ class NloptOptimizer : public Optimizer {
 
   /// Checks the problem shape against the algorithm (dimension, population, start point) and resets.
   void initialize(const ProblemInfo& info) override;
-  /// Not available: NLopt owns its loop. Throws std::logic_error; use run().
-  std::vector<Point> ask() override;
-  /// Not available: NLopt owns its loop. Throws std::logic_error; use run().
-  void tell(const std::vector<Point>& xs, const std::vector<double>& fs) override;
-  bool done() const override { return done_; }
-  StopInfo stop_info() const override { return stop_; }
   /// NLopt exposes no iteration count; this is the number of objective calls of the last run
   /// that the harness answered (so it equals the run's evaluations).
   std::uint64_t iterations() const override { return calls_; }
@@ -121,12 +115,11 @@ class NloptOptimizer : public Optimizer {
 
  private:
   std::string owner() const { return "nlopt_" + algorithm_.name; }
+  std::string no_ask_tell() const override;
   const NloptAlgorithm& algorithm_;
   NloptOptions options_;
   ProblemInfo info_;
   Point start_;
-  bool done_ = false;
-  StopInfo stop_;
   std::uint64_t calls_ = 0;
 };
 

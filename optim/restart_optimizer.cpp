@@ -98,17 +98,12 @@ nlohmann::json RestartOptimizer::options_json() const {
 
 void RestartOptimizer::initialize(const ProblemInfo& info) {
   info_ = info;
-  done_ = false;
-  stop_ = {};
+  clear_stop();
   records_.clear();
 }
 
-std::vector<Point> RestartOptimizer::ask() {
-  throw std::logic_error("restart: runs its inner optimiser's run() each restart; ask/tell is not available");
-}
-
-void RestartOptimizer::tell(const std::vector<Point>&, const std::vector<double>&) {
-  throw std::logic_error("restart: runs its inner optimiser's run() each restart; ask/tell is not available");
+std::string RestartOptimizer::no_ask_tell() const {
+  return "restart: runs its inner optimiser's run() each restart; ask/tell is not available";
 }
 
 nlohmann::json RestartOptimizer::run_details() const {
@@ -215,31 +210,24 @@ StopInfo RestartOptimizer::run(Harness& harness, const ProblemInfo& info) {
       close(inner->run(harness, run_info));
     } catch (const BudgetExhausted& e) {
       close({e.reason(), e.what()});
-      done_ = true;
-      stop_ = records_.back().stop;
+      finish(records_.back().stop);
       throw;  // the driver records the budget stop
     } catch (const std::exception& e) {
       if (k == 0) throw;  // a configuration error shows on the first run
       close({Termination::kFailed, e.what()});
-      done_ = true;
-      stop_ = {Termination::kFailed, std::string(kName) + ": restart " + std::to_string(k) +
-                                         " failed: " + e.what() + after(harness.evaluations())};
-      return stop_;
+      return finish({Termination::kFailed, std::string(kName) + ": restart " + std::to_string(k) +
+                                               " failed: " + e.what() + after(harness.evaluations())});
     }
     if (records_.back().evaluations == 0) {
-      done_ = true;
-      stop_ = {Termination::kStalled, std::string(kName) + ": restart " + std::to_string(k) +
-                                          " evaluated nothing (" + records_.back().stop.message +
-                                          "); restarting again would repeat it" +
-                                          after(harness.evaluations())};
-      return stop_;
+      return finish({Termination::kStalled, std::string(kName) + ": restart " + std::to_string(k) +
+                                                " evaluated nothing (" + records_.back().stop.message +
+                                                "); restarting again would repeat it" +
+                                                after(harness.evaluations())});
     }
   }
-  done_ = true;
-  stop_ = {Termination::kMaxIterations, std::string(kName) + ": max_restarts " +
-                                            std::to_string(options_.max_restarts) + " done, best f " +
-                                            format_number(harness.best_f()) + after(harness.evaluations())};
-  return stop_;
+  return finish({Termination::kMaxIterations,
+                 std::string(kName) + ": max_restarts " + std::to_string(options_.max_restarts) +
+                     " done, best f " + format_number(harness.best_f()) + after(harness.evaluations())});
 }
 
 RegistryEntry<Optimizer> restart_entry() {

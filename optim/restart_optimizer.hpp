@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "optim/optimizer.hpp"
+#include "optim/loop_owning_optimizer.hpp"
 #include "optim/registry.hpp"
 
 namespace tmdopt::optim {
@@ -68,7 +68,8 @@ struct RestartRecord {
   StopInfo stop;        ///< the inner optimiser's stop reason (or the budget's)
 };
 
-class RestartOptimizer : public Optimizer {
+/// Each restart runs its inner optimiser's own run(): no ask/tell.
+class RestartOptimizer : public LoopOwningOptimizer {
  public:
   /// Validates the options and the inner spec (InvalidOption naming the option).
   explicit RestartOptimizer(RestartOptions options);
@@ -76,12 +77,6 @@ class RestartOptimizer : public Optimizer {
   std::string spec() const override;
   nlohmann::json options_json() const override;
   void initialize(const ProblemInfo& info) override;
-  /// Not available: each restart runs its inner optimiser's own run(). Throws std::logic_error.
-  std::vector<Point> ask() override;
-  /// Not available (see ask()).
-  void tell(const std::vector<Point>& xs, const std::vector<double>& fs) override;
-  bool done() const override { return done_; }
-  StopInfo stop_info() const override { return stop_; }
   /// Restarts run (the first run included).
   std::uint64_t iterations() const override { return records_.size(); }
   nlohmann::json run_details() const override;
@@ -90,13 +85,12 @@ class RestartOptimizer : public Optimizer {
   const std::vector<RestartRecord>& restarts() const { return records_; }
 
  private:
+  std::string no_ask_tell() const override;
   RestartOptions options_;
   Spec inner_;                  ///< the inner spec, parsed
   std::string inner_resolved_;  ///< the inner optimiser's own spec() (all its options)
   bool inner_has_sigma0_ = false;
   ProblemInfo info_;
-  bool done_ = false;
-  StopInfo stop_;
   std::vector<RestartRecord> records_;
 };
 

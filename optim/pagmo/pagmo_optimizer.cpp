@@ -78,19 +78,12 @@ void PagmoOptimizer::initialize(const ProblemInfo& info) {
     if (!info.bounds.contains(*info.start)) throw InvalidInput(who + ": start point lies outside the box");
   }
   info_ = info;
-  done_ = false;
-  stop_ = {};
+  clear_stop();
   calls_ = 0;
 }
 
-std::vector<Point> PagmoOptimizer::ask() {
-  throw std::logic_error(method_->name() +
-                         ": pagmo_* optimisers run through run(); ask/tell is not available");
-}
-
-void PagmoOptimizer::tell(const std::vector<Point>&, const std::vector<double>&) {
-  throw std::logic_error(method_->name() +
-                         ": pagmo_* optimisers run through run(); ask/tell is not available");
+std::string PagmoOptimizer::no_ask_tell() const {
+  return method_->name() + ": pagmo_* optimisers run through run(); ask/tell is not available";
 }
 
 std::size_t PagmoOptimizer::population_size(const ProblemInfo& info) const {
@@ -133,11 +126,9 @@ StopInfo PagmoOptimizer::run(Harness& harness, const ProblemInfo& info) {
   const unsigned pop_seed = derive_seed32(info_.seed, 0);
   const unsigned algo_seed = derive_seed32(info_.seed, 1);
   pagmo_detail::EvaluationRoute route(harness, info_.bounds, /*project=*/true);
-  const auto finish = [&](StopInfo s) {
-    done_ = true;
+  const auto finish_run = [&](StopInfo s) {
     calls_ = route.calls();
-    stop_ = std::move(s);
-    return stop_;
+    return finish(std::move(s));
   };
 
   std::uint64_t initial_evaluations = 0;
@@ -153,10 +144,10 @@ StopInfo PagmoOptimizer::run(Harness& harness, const ProblemInfo& info) {
         method_->make(generations, algo_seed, pagmo::bfe(pagmo_detail::HarnessBfe{}));
     (void)algorithm.evolve(pop);
   } catch (const BudgetExhausted& e) {
-    finish({e.reason(), e.what()});
+    finish_run({e.reason(), e.what()});
     throw;  // the driver records the budget stop
   } catch (const std::exception& e) {
-    return finish(
+    return finish_run(
         {Termination::kFailed, who + ": " + e.what() + " (stopped" + after(harness.evaluations()) + ")"});
   }
 
@@ -168,31 +159,31 @@ StopInfo PagmoOptimizer::run(Harness& harness, const ProblemInfo& info) {
   const bool generations_done = per > 0 ? evolved >= static_cast<std::uint64_t>(generations) * per : true;
   switch (method_->own_stop()) {
     case OwnStop::kSchedule:
-      return finish({Termination::kCompleted, who + ": annealing schedule complete" + after(total)});
+      return finish_run({Termination::kCompleted, who + ": annealing schedule complete" + after(total)});
     case OwnStop::kRange:
       if (method_->options_json().value("max_fevals", 0) > 0 &&
           evolved >= method_->options_json().value("max_fevals", std::uint64_t{0}))
-        return finish({Termination::kMaxIterations, who + ": pagmo's max_fevals " +
-                                                        method_->options_json()["max_fevals"].dump() +
-                                                        " reached" + after(total)});
-      return finish({Termination::kConverged, who + ": step range fell below stop_range " +
-                                                  method_->options_json()["stop_range"].dump() +
-                                                  after(total)});
+        return finish_run({Termination::kMaxIterations, who + ": pagmo's max_fevals " +
+                                                            method_->options_json()["max_fevals"].dump() +
+                                                            " reached" + after(total)});
+      return finish_run({Termination::kConverged, who + ": step range fell below stop_range " +
+                                                      method_->options_json()["stop_range"].dump() +
+                                                      after(total)});
     case OwnStop::kTolerances:
       if (generations_done) break;
-      return finish({Termination::kConverged,
-                     who + ": the population met pagmo's ftol " + method_->options_json()["ftol"].dump() +
-                         " or xtol " + method_->options_json()["xtol"].dump() + " test" + after(total)});
+      return finish_run({Termination::kConverged,
+                         who + ": the population met pagmo's ftol " + method_->options_json()["ftol"].dump() +
+                             " or xtol " + method_->options_json()["xtol"].dump() + " test" + after(total)});
     case OwnStop::kGacoTests:
       if (generations_done) break;
-      return finish({Termination::kStalled,
-                     who + ": no improvement for impstop " + method_->options_json()["impstop"].dump() +
-                         " generations or " + "evalstop " + method_->options_json()["evalstop"].dump() +
-                         " evaluations" + after(total)});
+      return finish_run({Termination::kStalled,
+                         who + ": no improvement for impstop " + method_->options_json()["impstop"].dump() +
+                             " generations or " + "evalstop " + method_->options_json()["evalstop"].dump() +
+                             " evaluations" + after(total)});
     case OwnStop::kGenerations:
       break;
   }
-  return finish({Termination::kMaxIterations, who + ": gen " + gens + " done" + after(total)});
+  return finish_run({Termination::kMaxIterations, who + ": gen " + gens + " done" + after(total)});
 }
 
 void add_pagmo_entries(Registry<Optimizer>& registry) {

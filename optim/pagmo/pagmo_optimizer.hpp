@@ -28,7 +28,7 @@
 #include <memory>
 #include <string>
 
-#include "optim/optimizer.hpp"
+#include "optim/loop_owning_optimizer.hpp"
 
 namespace tmdopt::optim {
 
@@ -39,7 +39,7 @@ namespace pagmo_detail {
 class PagmoMethod;
 }
 
-class PagmoOptimizer : public Optimizer {
+class PagmoOptimizer : public LoopOwningOptimizer {
  public:
   explicit PagmoOptimizer(std::unique_ptr<pagmo_detail::PagmoMethod> method);
   ~PagmoOptimizer() override;
@@ -48,12 +48,6 @@ class PagmoOptimizer : public Optimizer {
   nlohmann::json options_json() const override;
   /// Checks the problem shape against the algorithm (population minimum) and resets.
   void initialize(const ProblemInfo& info) override;
-  /// Not available: pagmo owns its loop. Throws std::logic_error; use run().
-  std::vector<Point> ask() override;
-  /// Not available: pagmo owns its loop. Throws std::logic_error; use run().
-  void tell(const std::vector<Point>& xs, const std::vector<double>& fs) override;
-  bool done() const override { return done_; }
-  StopInfo stop_info() const override { return stop_; }
   /// Objective evaluations of the last run that the harness answered (pagmo exposes no generation count
   /// without printing its log).
   std::uint64_t iterations() const override { return calls_; }
@@ -64,10 +58,9 @@ class PagmoOptimizer : public Optimizer {
   StopInfo run(Harness& harness, const ProblemInfo& info) override;
 
  private:
+  std::string no_ask_tell() const override;
   std::unique_ptr<pagmo_detail::PagmoMethod> method_;
   ProblemInfo info_;
-  bool done_ = false;
-  StopInfo stop_;
   std::uint64_t calls_ = 0;
 };
 
