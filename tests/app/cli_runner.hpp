@@ -3,6 +3,8 @@
 // process, and the error-convention check ("tmdopt: error: ..." once on stderr, exit 2, the fragments
 // named). Shared by test_cli.cpp (the convention) and test_hostile.cpp (the hostile-input table).
 // The binary's path comes from CMake: TMDOPT_CLI_PATH; shipped configs from TMDOPT_CONFIG_DIR.
+// The helpers are inline: each includer uses only some of them, and an unused inline function is no
+// -Wunused-function warning (test_hostile.cpp has no use for expect_error).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -25,12 +27,12 @@ using testing_tools::CliRun;
 using testing_tools::read_text;
 using testing_tools::shell_quote;
 
-fs::path scratch_path() {
+inline fs::path scratch_path() {
   return fs::temp_directory_path() / ("tmdopt_test_cli_" + std::to_string(::getpid()));
 }
 
 /// The scratch directory of this test process (created on first use, removed when the tests end).
-fs::path scratch_dir() {
+inline fs::path scratch_dir() {
   const fs::path d = scratch_path();
   fs::create_directories(d);
   return d;
@@ -44,23 +46,23 @@ class RemoveScratch : public ::testing::Environment {
     ::testing::AddGlobalTestEnvironment(new RemoveScratch);
 
 /// Runs the built tmdopt with `args` (each passed as one word) and captures its exit code and output.
-CliRun run_tmdopt(const std::vector<std::string>& args) {
+inline CliRun run_tmdopt(const std::vector<std::string>& args) {
   return testing_tools::run_cli(TMDOPT_CLI_PATH, args, scratch_dir());
 }
 
-std::string describe(const std::vector<std::string>& args, const CliRun& r) {
+inline std::string describe(const std::vector<std::string>& args, const CliRun& r) {
   std::string s = "tmdopt";
   for (const auto& a : args) s += " " + a;
   return s + "\n  exit " + std::to_string(r.exit_code) + "\n  stdout: " + r.out + "\n  stderr: " + r.err;
 }
 
 /// An --out path that the commands under test must never write (they stop at the parse error).
-std::string never_written() {
+inline std::string never_written() {
   return (scratch_dir() / "never_written.json").string();
 }
 
 /// Expects exit code 2, exactly one "tmdopt: error: " line on stderr, holding every fragment.
-void expect_error(const std::vector<std::string>& args, const std::vector<std::string>& fragments) {
+inline void expect_error(const std::vector<std::string>& args, const std::vector<std::string>& fragments) {
   const CliRun r = run_tmdopt(args);
   EXPECT_EQ(r.exit_code, 2) << describe(args, r);
   EXPECT_EQ(r.err.rfind("tmdopt: error: ", 0), 0u) << describe(args, r);
@@ -71,13 +73,13 @@ void expect_error(const std::vector<std::string>& args, const std::vector<std::s
 }
 
 /// A shipped config (comments allowed, as the config reader allows them).
-nlohmann::json shipped(const std::string& kind, const std::string& name) {
+inline nlohmann::json shipped(const std::string& kind, const std::string& name) {
   std::ifstream in(fs::path(TMDOPT_CONFIG_DIR) / kind / (name + ".json"));
   return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
 }
 
 /// Writes `j` to the scratch directory as `name` and returns its path.
-std::string write_config(const std::string& name, const nlohmann::json& j) {
+inline std::string write_config(const std::string& name, const nlohmann::json& j) {
   const fs::path p = scratch_dir() / name;
   std::ofstream(p) << j.dump(2);
   return p.string();
