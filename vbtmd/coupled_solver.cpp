@@ -57,4 +57,18 @@ void set_vehicle_equilibrium(const PreparedCase& prepared, int vehicle_dof_start
   }
 }
 
+void label_result(const PreparedCase& prepared, SimulationResult& result) {
+  const auto& contacts = prepared.contacts();
+  for (std::size_t g = 0; g < contacts.size(); ++g) {
+    result.contacts[g].vehicle = contacts[g].vehicle;
+    result.contacts[g].contact = contacts[g].local;
+  }
+  const auto& outputs = prepared.outputs();
+  for (std::size_t o = 0; o < outputs.size(); ++o) {
+    result.points[o].name = outputs[o].name;
+    result.points[o].s_m = outputs[o].s_m;
+    result.points[o].e_m = outputs[o].e_m;
+  }
+}
+
 }  // namespace tmdopt::vbtmd

@@ -71,4 +71,8 @@ void validate_tmds(const std::vector<Tmd>& tmds, const BridgeModel& bridge);
 /// bridge unknowns: modes for the fast solver, physical DOFs for the reference solver). Bridge at rest.
 void set_vehicle_equilibrium(const PreparedCase& prepared, int vehicle_dof_start, Eigen::VectorXd& d0);
 
+/// Labels a result that ResultRecorder has sized: each contact with its vehicle and the contact's index
+/// on that vehicle, each output point with its name and place (s_m, e_m), from `prepared` (both solvers).
+void label_result(const PreparedCase& prepared, SimulationResult& result);
+
 }  // namespace tmdopt::vbtmd

@@ -304,15 +304,7 @@ SimulationResult simulate_fast(const PreparedCase& pc, const std::vector<Tmd>& t
   result.num_modes = nm;
   result.time_step_s = pc.time_step_s();
   ResultRecorder recorder(result, options.record, np, nt, nc);
-  for (int g = 0; g < nc; ++g) {
-    result.contacts[g].vehicle = contacts[g].vehicle;
-    result.contacts[g].contact = contacts[g].local;
-  }
-  for (int o = 0; o < np; ++o) {
-    result.points[o].name = pc.outputs()[o].name;
-    result.points[o].s_m = pc.outputs()[o].s_m;
-    result.points[o].e_m = pc.outputs()[o].e_m;
-  }
+  label_result(pc, result);
   MatrixXd out_rows(nm, np);
   for (int o = 0; o < np; ++o) out_rows.col(o) = pc.modal_row(pc.outputs()[o].s_m, pc.outputs()[o].e_m);
   std::vector<double> w(np), acc(np), w_sta(np), stroke(nt), force(nc);

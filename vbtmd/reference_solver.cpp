@@ -184,18 +184,9 @@ SimulationResult simulate_reference(const PreparedCase& pc, const std::vector<Tm
   result.num_modes = nb;
   result.time_step_s = pc.time_step_s();
   ResultRecorder recorder(result, options.record, np, nt, nc);
-  for (int g = 0; g < nc; ++g) {
-    result.contacts[g].vehicle = contacts[g].vehicle;
-    result.contacts[g].contact = contacts[g].local;
-  }
+  label_result(pc, result);
   std::vector<DeckRow> out_rows;
-  for (int o = 0; o < np; ++o) {
-    const OutputPoint& p = pc.outputs()[o];
-    result.points[o].name = p.name;
-    result.points[o].s_m = p.s_m;
-    result.points[o].e_m = p.e_m;
-    out_rows.push_back(bridge.vertical_row(p.s_m, p.e_m));
-  }
+  for (const OutputPoint& p : pc.outputs()) out_rows.push_back(bridge.vertical_row(p.s_m, p.e_m));
   std::vector<double> w(np), acc(np), w_sta(np), stroke(nt), force(nc);
   auto record = [&](int n) {
     const VectorXd& d = integrator.displacement();
