@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/expect_error.hpp"
 #include "journal/byte_stream.hpp"
 #include "parallel/bytes.hpp"
 
@@ -66,42 +67,24 @@ TEST(ByteBuffer, ReadPastTheEndCallsTheHandler) {
   w.put<std::uint64_t>(3);  // a string of 3 bytes, of which 1 follows
   w.put('x');
   const std::string bytes = w.take();
-  ByteReader in(bytes, &throw_short, "cut");
-  try {
-    in.get_string();
-    FAIL() << "read past the end";
-  } catch (const std::out_of_range& e) {
-    EXPECT_STREQ(e.what(), "cut size 9 at 8 wanted 3");
-  }
+  EXPECT_EQ(test_tools::error_of([&] { ByteReader(bytes, &throw_short, "cut").get_string(); }),
+            "cut size 9 at 8 wanted 3");
   // An absurd vector length is refused before anything is allocated, the wanted bytes saturated.
   ByteWriter huge;
   huge.put(std::numeric_limits<std::uint64_t>::max());
   const std::string hb = huge.take();
-  ByteReader hin(hb, &throw_short, "huge");
-  try {
-    hin.get_doubles();
-    FAIL() << "read past the end";
-  } catch (const std::out_of_range& e) {
-    EXPECT_EQ(std::string(e.what()), "huge size 8 at 8 wanted " + std::to_string(SIZE_MAX));
-  }
+  EXPECT_EQ(test_tools::error_of([&] { ByteReader(hb, &throw_short, "huge").get_doubles(); }),
+            "huge size 8 at 8 wanted " + std::to_string(SIZE_MAX));
 }
 
 TEST(ByteBuffer, OwnersSayItInTheirWords) {
   const std::string two = "ab";
-  journal::ByteReader j(two, "run result");
-  try {
-    j.get<std::uint32_t>();
-    FAIL() << "read past the end";
-  } catch (const journal::JournalError& e) {
-    EXPECT_STREQ(e.what(), "journal: truncated run result (2 bytes)");
-  }
-  parallel::ByteReader p(two);
-  try {
-    p.get<std::uint32_t>();
-    FAIL() << "read past the end";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "parallel: message of 2 bytes ends at 0, 4 more expected");
-  }
+  const auto journal_read = [&] { journal::ByteReader(two, "run result").get<std::uint32_t>(); };
+  EXPECT_THROW(journal_read(), journal::JournalError);
+  EXPECT_EQ(test_tools::error_of(journal_read), "journal: truncated run result (2 bytes)");
+  const auto message_read = [&] { parallel::ByteReader(two).get<std::uint32_t>(); };
+  EXPECT_THROW(message_read(), std::runtime_error);
+  EXPECT_EQ(test_tools::error_of(message_read), "parallel: message of 2 bytes ends at 0, 4 more expected");
 }
 
 }  // namespace
