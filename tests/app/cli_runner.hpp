@@ -4,7 +4,7 @@
 // named). Shared by test_cli.cpp (the convention) and test_hostile.cpp (the hostile-input table).
 // The binary's path comes from CMake: TMDOPT_CLI_PATH; shipped configs from TMDOPT_CONFIG_DIR.
 // The helpers are inline: each includer uses only some of them, and an unused inline function is no
-// -Wunused-function warning (test_hostile.cpp has no use for expect_error).
+// -Wunused-function warning (test_evaluate.cpp uses neither shipped nor write_config).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
