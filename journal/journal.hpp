@@ -4,10 +4,12 @@
 //   meta         what wrote it: the command, the resolved configuration (threads left out: they change no
 //                result) and its hash, and the code (version, git commit, whether the tree was dirty, and
 //                then the executable's FNV-1a hash);
-//   evaluations  every computed evaluation of every run, in the harness's record order: run, sequence
-//                number, point, value (its bit pattern: NaN and inf exactly), status, error, trace time,
-//                cost in seconds, and the runner's aux values;
-//   runs         every finished run: its key and its result (result_codec.hpp).
+//   evaluations  every computed evaluation of every run (a suite: of the runs whose evaluations are costly,
+//                Evaluations::kCostly), in the harness's record order: run, sequence number, point, value
+//                (its bit pattern: NaN and inf exactly), status, error, trace time, cost in seconds, and the
+//                runner's aux values;
+//   runs         every finished run: its key and its runner's payload (the study: the Result,
+//                result_codec.hpp; a suite: the run as the campaign keeps it, experiment/run_codec.hpp).
 // Each batch of evaluations is one transaction, committed before the batch's values reach the optimiser
 // (so before they are counted anywhere); a finished run is one transaction too, after its output files.
 // A process killed at any moment leaves the journal as of its last commit (WAL commits are atomic).
@@ -124,7 +126,7 @@ class Journal {
   /// has recorded evaluations keeps journaling them, whatever `which`.
   std::unique_ptr<RunLog> begin_run(const std::string& run, Evaluations which = Evaluations::kAll);
   /// Commits the run's last evaluations and records it as finished with `payload` (its encoded result);
-  /// with keep_evaluations false its evaluation rows are dropped (the result holds its trace). Throws
+  /// with keep_evaluations false its evaluation rows are dropped (the payload holds what the runner needs). Throws
   /// JournalError when recorded evaluations of the run were never asked for on replay (the optimiser
   /// asked other points: the journal does not describe this code's run).
   void finish_run(RunLog& log, const std::string& payload, bool keep_evaluations);
