@@ -86,6 +86,8 @@ class ByteReader {
     return v;
   }
   bool done() const { return at_ == bytes_.size(); }
+  /// Bytes not read yet.
+  std::size_t remaining() const { return bytes_.size() - at_; }
 
  private:
   void need(std::uint64_t n) const {

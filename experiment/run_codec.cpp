@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "optim/result_codec.hpp"
+#include "parallel/bytes.hpp"
 
 namespace tmdopt::experiment {
 

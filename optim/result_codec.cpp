@@ -1,9 +1,11 @@
 #include "optim/result_codec.hpp"
 
+#include <algorithm>
+
 namespace tmdopt::optim {
 
-using parallel::ByteReader;
-using parallel::ByteWriter;
+using base::ByteReader;
+using base::ByteWriter;
 
 void put_json_cbor(ByteWriter& w, const nlohmann::json& j) {
   const std::vector<std::uint8_t> cbor =
@@ -57,16 +59,23 @@ Result get_result(ByteReader& in) {
   r.message = in.get_string();
   r.wall_time_s = in.get<double>();
   r.seed = in.get<std::uint64_t>();
-  r.trace.resize(in.get<std::uint64_t>());
-  for (TraceEntry& e : r.trace) {
+  const auto n = in.get<std::uint64_t>();
+  // The smallest entry (no coordinates, no error text): no reserve beyond what the bytes can hold, so a
+  // bad count is a short read, not a huge allocation.
+  constexpr std::size_t kMinEntryBytes = 3 * sizeof(std::uint64_t) /* index, x and error lengths */ +
+                                         3 * sizeof(double) + sizeof(EvalStatus) + sizeof(std::uint8_t);
+  r.trace.reserve(std::min<std::uint64_t>(n, in.remaining() / kMinEntryBytes));
+  for (std::uint64_t k = 0; k < n; ++k) {
+    TraceEntry e;
     e.index = in.get<std::uint64_t>();
     e.x = in.get_doubles();
     e.f = in.get<double>();
     e.best_f = in.get<double>();
     e.elapsed_s = in.get<double>();
     e.status = in.get<EvalStatus>();
-    e.cached = in.get<bool>();
+    e.cached = in.get<std::uint8_t>() != 0;  // written as a bool's one byte; any other byte is no bool
     e.error = in.get_string();
+    r.trace.push_back(std::move(e));
   }
   r.details = get_json_cbor(in);
   return r;

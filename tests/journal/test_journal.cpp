@@ -84,8 +84,9 @@ TEST(ResultCodec, RoundTripIsExact) {
   r.message = "evaluation budget of 3 used up";
   r.wall_time_s = 0.125;
   r.seed = 42;
-  r.details = {{"restarts", {{{"f", 0.1 + 0.2}}}}};
   const double inf = std::numeric_limits<double>::infinity();
+  // details keep inf (a restart's best f before its first finite value): JSON text would write null
+  r.details = {{"restarts", {{{"f", 0.1 + 0.2}, {"first_best_f", inf}}}}};
   r.trace = {{0, {0.1, 0.2}, 1.5, 1.5, 0.01, optim::EvalStatus::kOk, false, ""},
              {1, {4.5, 0.2}, inf, 1.5, 0.02, optim::EvalStatus::kThrew, false, "x[0] > 4"},
              {2, {0.1, 0.2}, 1.5, 1.5, 0.03, optim::EvalStatus::kOk, true, ""}};
@@ -95,6 +96,7 @@ TEST(ResultCodec, RoundTripIsExact) {
   EXPECT_EQ(d.message, r.message);
   EXPECT_EQ(d.details, r.details);
   EXPECT_EQ(d.details["restarts"][0]["f"].get<double>(), 0.1 + 0.2);  // 0.30000000000000004 kept
+  EXPECT_EQ(d.details["restarts"][0]["first_best_f"].get<double>(), inf);
   EXPECT_EQ(d.wall_time_s, r.wall_time_s);
   EXPECT_EQ(d.seed, 42u);
   EXPECT_EQ(d.trace[2].cached, true);
