@@ -55,12 +55,7 @@ void run_study_command(const StudyArgs& a) {
   const parallel::Communicator& ranks = parallel::world();
   o.ranks = &ranks;
   if (ranks.size() > 1) {
-    if (a.resume)
-      throw optim::InvalidOption(
-          "--resume needs one process: under mpirun no journal is kept (got " + std::to_string(ranks.size()) +
-          " processes), so the folder of a run under mpirun has none to continue; run it again "
-          "with --overwrite, or resume as one process (`tmdopt study ... --resume`) a folder "
-          "that one process journaled");
+    journal::check_resume_ranks("study", a.resume, ranks.size());
     std::optional<optim::OutputDir> out_dir;
     if (ranks.is_root())
       out_dir.emplace(optim::OutputDir::claim(o.out_dir, "study", config.to_json(), a.overwrite));

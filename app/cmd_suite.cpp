@@ -85,12 +85,7 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
   // return from run_campaign with nothing to write). The journal (--resume) is kept by one process only:
   // with several ranks the runs are computed elsewhere than where they would be journaled.
   const parallel::Communicator& ranks = parallel::world();
-  if (ranks.size() > 1 && resume)
-    throw optim::InvalidOption(
-        "--resume needs one process: under mpirun no journal is kept (got " + std::to_string(ranks.size()) +
-        " processes), so the folder of a run under mpirun has none to continue; run it again "
-        "with --overwrite, or resume as one process (`tmdopt suite ... --resume`) a folder "
-        "that one process journaled");
+  journal::check_resume_ranks("suite", resume, ranks.size());
   std::optional<journal::JournaledFolder> folder;
   std::optional<optim::OutputDir> out_dir;
   if (ranks.size() == 1) {

@@ -21,6 +21,15 @@ void check_resume_flags(bool resume, bool overwrite) {
         "replace it)");
 }
 
+void check_resume_ranks(const std::string& command, bool resume, unsigned ranks) {
+  if (resume && ranks > 1)
+    throw optim::InvalidOption("--resume needs one process: under mpirun no journal is kept (got " +
+                               std::to_string(ranks) +
+                               " processes), so the folder of a run under mpirun has none to continue; run "
+                               "it again with --overwrite, or resume as one process (`tmdopt " +
+                               command + " ... --resume`) a folder that one process journaled");
+}
+
 JournaledFolder open_journaled_folder(const std::string& dir, const std::string& command,
                                       const nlohmann::json& manifest_config, bool resume, bool overwrite,
                                       std::ostream& log) {

@@ -32,6 +32,10 @@ struct JournaledFolder {
 
 /// Throws InvalidOption when both are given (called first, before anything is printed or claimed).
 void check_resume_flags(bool resume, bool overwrite);
+/// Throws InvalidOption when `resume` is asked of `command` ("suite", "study") running on `ranks` > 1
+/// processes: no journal is kept under mpirun (the runs are computed on ranks other than the one that would
+/// journal them), so the message says what works instead.
+void check_resume_ranks(const std::string& command, bool resume, unsigned ranks);
 
 /// `manifest_config` is what the manifest records (the command's configuration); the journal's identity
 /// is the same without "threads". Says on `log` what a resume found. Throws OutputError / JournalError.

@@ -11,9 +11,11 @@
 
 #include "common/small_problems.hpp"
 #include "journal/journal.hpp"
+#include "journal/journaled_folder.hpp"
 #include "journal/result_codec.hpp"
 #include "optim/driver.hpp"
 #include "optim/registry.hpp"
+#include "optim/types.hpp"
 
 namespace tmdopt::journal {
 namespace {
@@ -176,6 +178,21 @@ TEST(Journal, CheapEvaluationsAreNotJournaledWhenOnlyCostlyOnesAreAskedFor) {
   EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kCostly, limit, 4), 5u);          // at the limit
   EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kCostly, 0.05, 4), 5u);           // a simulation
   EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kAll, 1e-6, 4), 5u);              // the study's rule
+}
+
+// Under mpirun no journal is kept: --resume there is refused with advice that works, on one process not.
+TEST(Journal, ResumeUnderSeveralRanksIsRefusedNamingWhatToDo) {
+  EXPECT_NO_THROW(check_resume_ranks("suite", true, 1));
+  EXPECT_NO_THROW(check_resume_ranks("study", false, 3));
+  try {
+    check_resume_ranks("study", true, 2);
+    ADD_FAILURE() << "no error";
+  } catch (const optim::InvalidOption& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("got 2 processes"), std::string::npos) << m;
+    EXPECT_NE(m.find("--overwrite"), std::string::npos) << m;
+    EXPECT_NE(m.find("`tmdopt study ... --resume`"), std::string::npos) << m;
+  }
 }
 
 TEST(Journal, FinishedRunIsRestoredAndItsKeyAskedOnce) {
