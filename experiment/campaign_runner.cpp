@@ -164,18 +164,14 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
                                     "); start again with --overwrite");
       }
     }
+    // Only costly evaluations are journaled (journal.hpp, Evaluations::kCostly): an interrupted run of
+    // cheap ones is computed again on resume.
     std::unique_ptr<journal::RunLog> run_log;
-    optim::RunOutcome outcome;
-    {
-      // Only costly evaluations are journaled (journal.hpp, Evaluations::kCostly): an interrupted run of
-      // cheap ones is computed again on resume.
-      if (journal) run_log = journal->begin_run(key, journal::Journal::Evaluations::kCostly);
-      req.log = run_log.get();
-      std::unique_ptr<optim::Problem> own;
-      if (!p.instance->thread_safe() && threads > 1) own = problems.create(p.meta.spec);
-      const auto optimizer = optimizers.create(ospec);
-      outcome = optim::execute(req, own ? *own : *p.instance, *optimizer);
-    }
+    if (journal) run_log = journal->begin_run(key, journal::Journal::Evaluations::kCostly);
+    req.log = run_log.get();
+    std::unique_ptr<optim::Problem> own;
+    if (!p.instance->thread_safe() && threads > 1) own = problems.create(p.meta.spec);
+    optim::RunOutcome outcome = optim::execute(req, own ? *own : *p.instance, *optimizers.create(ospec));
     const optim::Result& r = outcome.result;
 
     FinishedRun done;
