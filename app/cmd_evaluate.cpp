@@ -2,7 +2,9 @@
 // --points FILE.csv (optim/point_csv.hpp: one point per line, '#' lines skipped). The points go through
 // the harness (one thread, no budget), so failures are recorded with the same statuses as in a run.
 // Writes JSON (atomically to --out, else to stdout): problem, dimension, f and status (input order; f is
-// null where the evaluation failed), and known_best_f, known_best_x when the problem knows its optimum.
+// null where the evaluation failed), x_description when the problem says what its points mean (a TMD
+// design's devices, total and per-device mass ratios, masses in kg), and known_best_f, known_best_x when
+// the problem knows its optimum.
 #include <iostream>
 #include <memory>
 
@@ -50,6 +52,15 @@ nlohmann::json evaluate_points(const optim::Problem& problem, const std::vector<
                         {"points", xs.size()},
                         {"f", f},
                         {"status", status}};
+  // What each point means, when the problem says (a TMD problem: the devices, mu_total and mu_each, kg).
+  nlohmann::json described = nlohmann::json::array();
+  bool any = false;
+  for (const auto& x : xs) {
+    const auto d = problem.describe(x);
+    described.push_back(d ? d->json : nlohmann::json(nullptr));
+    any = any || d.has_value();
+  }
+  if (any) out["x_description"] = std::move(described);
   if (const auto opt = problem.known_optimum()) {
     out["known_best_f"] = opt->f;
     out["known_best_x"] = opt->x;

@@ -18,6 +18,7 @@
 #include "vbtmd/case_config.hpp"
 #include "vbtmd/config_reader.hpp"
 #include "vbtmd/coupled_solver.hpp"
+#include "vbtmd/tmd_report.hpp"
 #include "vbtmd/traffic_occupancy.hpp"
 
 namespace tmdopt::app {
@@ -83,9 +84,8 @@ void run(const SimulateArgs& args) {
   out["time_step_s"] = prepared->time_step_s();
   out["tmds"] = nlohmann::json::array();
   const vbtmd::ModeReference mode = vbtmd::case_mode_reference(config, *prepared);
-  out["controlled_mode"] = {{"mode", config.tmd_layout.mode},
-                            {"frequency_hz", mode.frequency_hz},
-                            {"modal_mass_kg", mode.modal_mass_kg}};
+  out["controlled_mode"] = vbtmd::mode_json(mode);
+  out["controlled_mode"]["mode"] = config.tmd_layout.mode;
   const std::optional<vbtmd::TmdDesign>& used = design ? design : config.tmd_design;
   if (!args.no_tmd && used && config.tmd_devices.empty())
     out["design"] = {{"n", used->n},
@@ -95,16 +95,8 @@ void run(const SimulateArgs& args) {
                      {"zeta", used->zeta}};
   double mu_total = 0;
   for (const auto& t : tmds) {
-    const vbtmd::TmdRatios r = vbtmd::ratios_of(t, mode);
-    mu_total += r.mu;
-    out["tmds"].push_back({{"s_m", t.s_m},
-                           {"e_m", t.e_m},
-                           {"mass_kg", t.mass_kg},
-                           {"stiffness_n_m", t.stiffness_n_m},
-                           {"damping_n_s_m", t.damping_n_s_m},
-                           {"mu_each", r.mu},
-                           {"alpha", r.alpha},
-                           {"zeta", r.zeta}});
+    out["tmds"].push_back(vbtmd::tmd_json(t, mode));
+    mu_total += out["tmds"].back()["mu_each"].get<double>();
   }
   const std::size_t reference = vbtmd::reference_point_index(config);
   out["reference_point"] = config.reference_point;

@@ -13,4 +13,8 @@ std::vector<std::string> Problem::variable_names() const {
   return names;
 }
 
+std::optional<PointDescription> Problem::describe(const Point& /*x*/) const {
+  return std::nullopt;
+}
+
 }  // namespace tmdopt::optim

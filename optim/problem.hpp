@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "optim/types.hpp"
 
 namespace tmdopt::optim {
@@ -14,6 +16,14 @@ namespace tmdopt::optim {
 struct KnownOptimum {
   Point x;   ///< one minimiser
   double f;  ///< the minimum value
+};
+
+/// What a point means in a problem's own terms, for outputs: for a TMD problem, the devices it puts on the
+/// bridge, their total and per-device mass ratios and their masses in kg, where the variables alone
+/// ({mu, alpha, zeta}) leave the reader to know which μ is meant.
+struct PointDescription {
+  std::string text;     ///< one line for a terminal
+  nlohmann::json json;  ///< the same for a result file (an object)
 };
 
 /// A box-constrained black-box minimisation problem.
@@ -44,6 +54,9 @@ class Problem {
   virtual std::vector<std::string> variable_names() const;
   /// True when evaluate() may be called concurrently from several threads on one instance.
   virtual bool thread_safe() const { return false; }
+  /// What x means beyond variable_names() (PointDescription); none by default. Cheap: not an evaluation,
+  /// never counted. Wrapping problems describe through the problem they wrap.
+  virtual std::optional<PointDescription> describe(const Point& x) const;
 };
 
 }  // namespace tmdopt::optim

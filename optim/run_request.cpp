@@ -60,6 +60,7 @@ RunOutcome execute(const RunRequest& request, const Problem& problem, Optimizer&
   out.result = minimize(problem, optimizer, options);
   out.variable_names = problem.variable_names();
   out.known_optimum = problem.known_optimum();
+  if (!out.result.best_x.empty()) out.best_x_description = problem.describe(out.result.best_x);
 
   if (!request.build_record) return out;
   nlohmann::json& j = out.record;
@@ -69,6 +70,7 @@ RunOutcome execute(const RunRequest& request, const Problem& problem, Optimizer&
   j["options_json"] = optimizer.options_json();
   j["dimension"] = problem.dimension();
   j["variable_names"] = out.variable_names;
+  j["best_x_description"] = out.best_x_description ? out.best_x_description->json : nlohmann::json(nullptr);
   const Bounds bounds = problem.bounds();
   j["bounds"] = {{"lower", bounds.lower}, {"upper", bounds.upper}};
   j["known_optimum"] = out.known_optimum ? nlohmann::json{{"x", out.known_optimum->x},
@@ -101,6 +103,7 @@ std::string format_summary(const RunOutcome& outcome) {
     s << (i > 0 ? ", " : "") << name << " = " << format_number(r.best_x[i]);
   }
   s << "\n";
+  if (outcome.best_x_description) s << "  that is     " << outcome.best_x_description->text << "\n";
   s << "evaluations   " << r.evaluations << " requested, " << r.unique_evaluations << " unique, "
     << r.failed_evaluations << " failed; " << r.iterations << " iterations\n";
   s << "termination   " << to_string(r.termination) << (r.message.empty() ? "" : ": " + r.message) << "\n";

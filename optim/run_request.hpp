@@ -22,14 +22,14 @@ struct RunRequest {
   std::string optimizer;              ///< optimiser spec, e.g. "vaps:eta=0.1"
   std::uint64_t max_evaluations = 0;  ///< hard evaluation budget (requested evaluations); >= 1
   double max_wall_time_s = std::numeric_limits<double>::infinity();  ///< hard wall-time budget; > 0
-  std::optional<double> target_f;                                    ///< stop once f <= target_f
+  std::optional<double> target_f{};                                  ///< stop once f <= target_f
   std::uint64_t seed = 0;                                            ///< handed to the optimiser
   unsigned threads = 1;          ///< batch evaluation threads (thread-safe problems only); >= 1
   bool cache = false;            ///< serve repeated points from the harness cache
   bool record_trace = true;      ///< keep the trace in the result and the record
   bool trace_in_record = true;   ///< with record_trace: also write the trace into the JSON record
   bool build_record = true;      ///< build the JSON record at all (a campaign without run files skips it)
-  std::optional<Point> start;    ///< start point override (else the problem's own)
+  std::optional<Point> start{};  ///< start point override (else the problem's own)
   EvaluationLog* log = nullptr;  ///< the run's journal (HarnessOptions::log); not owned, may be null
   /// The ranks of an MPI job that share this one run (HarnessOptions::ranks), or null: this process alone.
   /// Not part of the record: ranks change where the points are computed, never the result.
@@ -41,9 +41,10 @@ struct RunRequest {
 
 struct RunOutcome {
   Result result;
-  std::vector<std::string> variable_names;    ///< the problem's variable names
-  std::optional<KnownOptimum> known_optimum;  ///< the problem's, when known
-  nlohmann::json record;                      ///< the JSON written by `tmdopt optimize --out`
+  std::vector<std::string> variable_names;             ///< the problem's variable names
+  std::optional<KnownOptimum> known_optimum;           ///< the problem's, when known
+  std::optional<PointDescription> best_x_description;  ///< what best_x means (Problem::describe), if told
+  nlohmann::json record;                               ///< the JSON written by `tmdopt optimize --out`
 };
 
 /// Creates the problem and the optimiser (InvalidOption for unknown names or options), runs minimize() and

@@ -43,6 +43,10 @@ class DenHartogView : public optim::Problem {
   std::optional<optim::Point> start_point() const override { return optim::Point{mu0_}; }
   std::vector<std::string> variable_names() const override { return {"mu"}; }
   bool thread_safe() const override { return inner_->thread_safe(); }
+  /// The wrapped problem's description of inner_point(x).
+  std::optional<optim::PointDescription> describe(const optim::Point& x) const override {
+    return inner_->describe(inner_point(x));
+  }
 
   /// The inner point {μ, α(μ), ζ(μ)} of x = {μ}.
   optim::Point inner_point(const optim::Point& x) const;

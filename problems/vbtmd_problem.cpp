@@ -5,8 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "base/number_text.hpp"
 #include "problems/den_hartog_view.hpp"
 #include "problems/tmd_classical.hpp"
+#include "vbtmd/tmd_report.hpp"
 
 namespace tmdopt::problems {
 
@@ -196,6 +198,45 @@ std::vector<vbtmd::Tmd> VbtmdProblem::tmds_of(const optim::Point& x) const {
     tmds.push_back(vbtmd::tmd_from_ratios(r, c.mode(), c.layout().s_m, offsets[static_cast<std::size_t>(k)]));
   }
   return tmds;
+}
+
+std::optional<optim::PointDescription> VbtmdProblem::describe(const optim::Point& x) const {
+  const std::vector<vbtmd::Tmd> tmds = tmds_of(x);
+  const vbtmd::ModeReference& mode = cases_.front()->mode();
+  using base::number_text;
+  optim::PointDescription d;
+  nlohmann::json& j = d.json;
+  j["layout"] = options_.layout;
+  j["n"] = n_;
+  j["controlled_mode"] = vbtmd::mode_json(mode);
+  j["tmds"] = nlohmann::json::array();
+  for (const vbtmd::Tmd& t : tmds) j["tmds"].push_back(vbtmd::tmd_json(t, mode));
+  const std::string count = std::to_string(n_) + (n_ == 1 ? " TMD" : " TMDs");
+  if (!independent_) {
+    // The total is x's own μ (not a sum of the devices' ratios, which could differ in the last digit).
+    j["mu_total"] = x[0];
+    j["mu_each"] = x[0] / n_;
+    j["alpha"] = x[1];
+    j["zeta"] = x[2];
+    d.text = count + ": mu total " + number_text(x[0]) + " (each " + number_text(x[0] / n_) + ", " +
+             number_text(tmds.front().mass_kg) + " kg), alpha " + number_text(x[1]) + ", zeta " +
+             number_text(x[2]);
+    return d;
+  }
+  double mu_total = 0.0;
+  std::string each, masses, alphas, zetas;
+  for (std::size_t k = 0; k < tmds.size(); ++k) {
+    const char* sep = k > 0 ? "/" : "";
+    mu_total += x[3 * k];
+    each += sep + number_text(x[3 * k]);
+    masses += sep + number_text(tmds[k].mass_kg);
+    alphas += sep + number_text(x[3 * k + 1]);
+    zetas += sep + number_text(x[3 * k + 2]);
+  }
+  j["mu_total"] = mu_total;
+  d.text = count + " (independent): mu total " + number_text(mu_total) + "; each TMD's own mu " + each +
+           " (" + masses + " kg), alpha " + alphas + ", zeta " + zetas;
+  return d;
 }
 
 std::vector<std::vector<PeakResponse>> VbtmdProblem::responses(const optim::Point& x) const {

@@ -124,6 +124,10 @@ class VbtmdProblem : public optim::Problem {
   std::optional<optim::Point> start_point() const override { return start_; }
   std::vector<std::string> variable_names() const override;
   bool thread_safe() const override;
+  /// The TMDs of x as placed on the bridge (first case's mode and layout): n, the layout, mu_total (all
+  /// TMDs together: x's μ, or Σ μ_k), for the distributed layout mu_each = μ/n and α, ζ, and every
+  /// device's position, mass in kg, k, c and own ratios (vbtmd/tmd_report.hpp); the controlled mode.
+  std::optional<optim::PointDescription> describe(const optim::Point& x) const override;
 
   /// The physical TMDs of point x (on the first case's mode and layout).
   std::vector<vbtmd::Tmd> tmds_of(const optim::Point& x) const;

@@ -25,6 +25,10 @@ class FixedVariablesProblem : public optim::Problem {
   std::optional<optim::Point> start_point() const override;
   std::vector<std::string> variable_names() const override;
   bool thread_safe() const override { return inner_->thread_safe(); }
+  /// The wrapped problem's description of full_point(x).
+  std::optional<optim::PointDescription> describe(const optim::Point& x) const override {
+    return inner_->describe(full_point(x));
+  }
 
   /// The inner point of a free-variable point.
   optim::Point full_point(const optim::Point& x) const;

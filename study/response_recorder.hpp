@@ -24,6 +24,10 @@ class ResponseRecorder : public optim::Problem {
   std::optional<optim::Point> start_point() const override { return problem_->start_point(); }
   std::vector<std::string> variable_names() const override { return problem_->variable_names(); }
   bool thread_safe() const override { return problem_->thread_safe(); }
+  /// The wrapped problem's description of x.
+  std::optional<optim::PointDescription> describe(const optim::Point& x) const override {
+    return problem_->describe(x);
+  }
 
   /// The first case's responses at the problem's reported point (VbtmdProblem::reported_point) at x if
   /// x was evaluated, else nullopt.

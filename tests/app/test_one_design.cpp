@@ -106,7 +106,12 @@ void check_one_design(int n) {
        "--start",
        OneDesign::number(kMuTotal) + "," + OneDesign::number(kAlpha) + "," + OneDesign::number(kZeta),
        "--out", opt});
-  const double d_opt = OneDesign::read_json(opt)["best_f"].get<double>();
+  const Json opt_json = OneDesign::read_json(opt);
+  const double d_opt = opt_json["best_f"].get<double>();
+  // …and its record says what the point means: μ total and each TMD's, as simulate's JSON does.
+  const Json& described = opt_json["best_x_description"];
+  EXPECT_DOUBLE_EQ(described["mu_total"].get<double>(), kMuTotal);
+  EXPECT_DOUBLE_EQ(described["mu_each"].get<double>(), kMuTotal / n);
   // 4. the study's Table 3 row of the design (a minimal study: every section, one or two points each).
   const Json study = {
       {"case", bare},
@@ -159,6 +164,13 @@ void check_one_design(int n) {
   const double modal_mass_kg = sim["controlled_mode"]["modal_mass_kg"].get<double>();
   for (const Json& t : sim["tmds"])
     EXPECT_NEAR(t["mass_kg"].get<double>(), kMuTotal / n * modal_mass_kg, 1e-6);
+  // optimize's description puts the same devices on the bridge as simulate does.
+  ASSERT_EQ(described["tmds"].size(), sim["tmds"].size());
+  for (std::size_t k = 0; k < sim["tmds"].size(); ++k)
+    for (const char* key : {"mass_kg", "stiffness_n_m", "damping_n_s_m", "e_m"})
+      EXPECT_NEAR(described["tmds"][k][key].get<double>(), sim["tmds"][k][key].get<double>(),
+                  1e-12 * std::max(1.0, std::abs(sim["tmds"][k][key].get<double>())))
+          << key;
   // With three TMDs, reading mu per TMD (the old meaning) is three times the mass and another D_z.
   if (n > 1) {
     const double d_triple = OneDesign::simulate_mm(

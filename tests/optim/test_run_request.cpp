@@ -2,6 +2,7 @@
 // atomic writes and unwritable outputs. The problem is a test-only registry entry.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -39,6 +40,16 @@ class Bowl : public Problem {
 
  private:
   std::size_t dim_;
+};
+
+/// The bowl that says what a point means (Problem::describe): its distance from the minimiser.
+class DescribedBowl : public Bowl {
+ public:
+  using Bowl::Bowl;
+  std::optional<PointDescription> describe(const Point& x) const override {
+    const double d = std::sqrt(evaluate(x));
+    return PointDescription{"at distance " + std::to_string(d) + " from the minimiser", {{"distance", d}}};
+  }
 };
 
 Registry<Problem> test_problems() {
@@ -126,8 +137,26 @@ TEST(RunRequest, ExecuteBuildsTheRecord) {
   EXPECT_NE(summary.find("50 requested, 50 unique"), std::string::npos) << summary;
   EXPECT_NE(summary.find("max_evaluations: evaluation budget of 50"), std::string::npos) << summary;
 
+  // A problem that does not describe its points: the record says null, the summary has no such line.
+  EXPECT_TRUE(j["best_x_description"].is_null());
+  EXPECT_EQ(summary.find("that is"), std::string::npos) << summary;
+
   req.record_trace = false;
   EXPECT_FALSE(execute(req, problems, optimizer_registry()).record.contains("trace"));
+}
+
+TEST(RunRequest, TheRecordSaysWhatTheBestPointMeans) {
+  const DescribedBowl bowl(2);
+  auto random = optimizer_registry().create("random");
+  const RunRequest req{.problem = "described_bowl", .optimizer = "random", .max_evaluations = 20, .seed = 3};
+  const RunOutcome out = execute(req, bowl, *random);
+  // The description is of best_x: its distance is sqrt(best f), not of any other point of the run.
+  const double distance = std::sqrt(out.result.best_f);
+  ASSERT_TRUE(out.best_x_description.has_value());
+  EXPECT_DOUBLE_EQ(out.record["best_x_description"]["distance"].get<double>(), distance);
+  EXPECT_NE(format_summary(out).find("  that is     at distance " + std::to_string(distance)),
+            std::string::npos)
+      << format_summary(out);
 }
 
 TEST(RunRequest, BadNamesAndStartPointsAreErrors) {

@@ -226,6 +226,48 @@ TEST_F(VbtmdProblemTest, DenHartogViewThroughTheRegistry) {
   EXPECT_DOUBLE_EQ(view.evaluate({0.02}), problem_->evaluate({0.02, dh.alpha, dh.zeta}));
 }
 
+// describe(): what a point means, for outputs (issue 14: mu is the total; outputs give it per TMD and in kg).
+TEST_F(VbtmdProblemTest, DescribeGivesTheTotalEachTmdsMassAndItsKilograms) {
+  const auto& mode = problem_->cases().front()->mode();
+  const auto d = problem_->describe({0.03, 1.0237, 0.0134});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->json["n"], 3);
+  EXPECT_DOUBLE_EQ(d->json["mu_total"].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(d->json["mu_each"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(d->json["controlled_mode"]["modal_mass_kg"].get<double>(), mode.modal_mass_kg);
+  ASSERT_EQ(d->json["tmds"].size(), 3u);
+  const double omega_t = 1.0237 * 2 * M_PI * mode.frequency_hz;
+  for (const auto& t : d->json["tmds"]) {
+    // m = (μ/n) M_s, c = 2 ζ m ω_t: the paper's "each μ 0.01" design (BRIEF §1), not three times it.
+    EXPECT_NEAR(t["mass_kg"].get<double>(), 0.01 * mode.modal_mass_kg, 1e-9 * mode.modal_mass_kg);
+    EXPECT_NEAR(t["damping_n_s_m"].get<double>(), 2 * 0.0134 * 0.01 * mode.modal_mass_kg * omega_t,
+                1e-9 * t["damping_n_s_m"].get<double>());
+    EXPECT_NEAR(t["mu_each"].get<double>(), 0.01, 1e-14);
+    EXPECT_NEAR(t["alpha"].get<double>(), 1.0237, 1e-12);
+    EXPECT_NEAR(t["zeta"].get<double>(), 0.0134, 1e-12);
+  }
+  EXPECT_NE(d->text.find("mu total 0.03 (each 0.01,"), std::string::npos) << d->text;
+  // Independent TMDs: the total is the sum of their own ratios, each device its own mass.
+  VbtmdOptions o = small_options();
+  o.layout = "independent";
+  const VbtmdProblem ind(o, problem_->cases());
+  const auto di = ind.describe({0.02, 1.0, 0.05, 0.005, 0.9, 0.1, 0.01, 1.1, 0.0});
+  ASSERT_TRUE(di.has_value());
+  EXPECT_DOUBLE_EQ(di->json["mu_total"].get<double>(), 0.035);
+  EXPECT_FALSE(di->json.contains("mu_each"));
+  EXPECT_NEAR(di->json["tmds"][1]["mass_kg"].get<double>(), 0.005 * mode.modal_mass_kg, 1e-6);
+  EXPECT_NEAR(di->json["tmds"][2]["alpha"].get<double>(), 1.1, 1e-12);
+  EXPECT_NE(di->text.find("mu total 0.035; each TMD's own mu 0.02/0.005/0.01"), std::string::npos)
+      << di->text;
+  // The Den Hartog view describes its inner point: μ total 0.03, α = 1/(1 + μ).
+  const DenHartogView view(std::shared_ptr<const optim::Problem>(problem_, [](const optim::Problem*) {}),
+                           0.03);
+  const auto dv = view.describe({0.03});
+  ASSERT_TRUE(dv.has_value());
+  EXPECT_DOUBLE_EQ(dv->json["mu_total"].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(dv->json["alpha"].get<double>(), den_hartog_point(0.03).alpha);
+}
+
 TEST(VbtmdOptions, BadOptionsAreRejected) {
   auto rejects = [](const std::string& spec, const std::string& fragment) {
     VbtmdOptions o;
