@@ -77,6 +77,7 @@ RestartOptimizer::RestartOptimizer(RestartOptions options) : options_(std::move(
                         "' scales the inner optimiser's population, and '" + inner_.name +
                         "' has no 'population' option (use policy=random)");
   inner_has_sigma0_ = has_option(inner_.name, "sigma0");
+  inner_has_gen_ = has_option(inner_.name, "gen");
   if (options_.policy == "bipop" && inner_has_sigma0_) {
     const nlohmann::json s = inner->options_json().value("sigma0", nlohmann::json(0.0));
     if (!s.is_number() || !(s.get<double>() > 0))
@@ -119,6 +120,7 @@ nlohmann::json RestartOptimizer::run_details() const {
                         {"message", r.stop.message}};
     if (r.population > 0) j["population"] = r.population;
     if (r.sigma0 > 0) j["sigma0"] = r.sigma0;
+    if (r.max_generations > 0) j["max_generations"] = r.max_generations;
     if (!r.start.empty()) j["start"] = r.start;
     restarts.push_back(std::move(j));
   }
@@ -150,7 +152,9 @@ StopInfo RestartOptimizer::run(Harness& harness, const ProblemInfo& info) {
 
   std::mt19937_64 rng(derive_seed(info_.seed, 0));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::uint64_t budget_large = 0, budget_small = 0;  // bipop: evaluations used by each regime
+  // bipop: evaluations used by each regime (the first run counts in neither: Hansen 2009, as DEAP's
+  // examples/es/cma_bipop.py implements it), and those of the latest large run, which cap a small one.
+  std::uint64_t budget_large = 0, budget_small = 0, last_large = 0;
   std::size_t large_runs = 0;
 
   for (std::size_t k = 0; options_.max_restarts == 0 || k <= options_.max_restarts; ++k) {
@@ -174,6 +178,16 @@ StopInfo RestartOptimizer::run(Harness& harness, const ProblemInfo& info) {
             std::floor(static_cast<double>(lambda_def) *
                        std::pow(0.5 * lambda_l / static_cast<double>(lambda_def), u1 * u1)));
         if (inner_has_sigma0_) rec.sigma0 = sigma_def * std::pow(10.0, -2.0 * u2);
+        // Hansen's cap on a small run: at most half the evaluations of the latest large run, as a
+        // generation limit 0.5 · last_large / λ_s (DEAP's MAXITER of regime 2). The inner run evaluates
+        // its initial population before its first generation, so one generation fewer; at least one.
+        if (inner_has_gen_) {
+          const double generations =
+              std::floor(0.5 * static_cast<double>(last_large) / static_cast<double>(rec.population)) - 1.0;
+          rec.max_generations = static_cast<std::uint64_t>(std::max(1.0, generations));
+          const std::uint64_t own = params.value("gen", std::uint64_t{0});
+          if (own > 0) rec.max_generations = std::min(rec.max_generations, own);
+        }
       } else {
         rec.regime = k == 0 ? "first" : "large";
         rec.population = static_cast<std::size_t>(std::floor(lambda_l));
@@ -184,6 +198,7 @@ StopInfo RestartOptimizer::run(Harness& harness, const ProblemInfo& info) {
     }
     if (rec.population > 0) params["population"] = rec.population;
     if (rec.sigma0 > 0) params["sigma0"] = rec.sigma0;
+    if (rec.max_generations > 0) params["gen"] = rec.max_generations;
 
     ProblemInfo run_info = info_;
     run_info.seed = rec.seed;
@@ -199,10 +214,12 @@ StopInfo RestartOptimizer::run(Harness& harness, const ProblemInfo& info) {
       rec.evaluations = harness.evaluations() - rec.first_evaluation;
       rec.best_f = harness.best_f();
       rec.stop = std::move(s);
-      if (small)
+      if (small) {
         budget_small += rec.evaluations;
-      else
+      } else if (k > 0) {
         budget_large += rec.evaluations;
+        last_large = rec.evaluations;
+      }
       records_.push_back(rec);
     };
     try {

@@ -9,9 +9,12 @@
 //           use λ_def and λ_def · pop_factor (the large regime, as IPOP); from the third on, the regime that
 //           has used fewer evaluations so far runs next: large with λ_l = λ_def · pop_factor^(large runs so
 //           far) and the inner's σ0, or small with λ_s = ⌊λ_def (½ λ_l / λ_def)^(u1²)⌋ and σ0 · 10^(−2 u2),
-//           u1, u2 ~ U[0, 1) (σ0 only when the inner optimiser has a `sigma0` option). Hansen's code also
-//           caps a small run at half the large regime's evaluations; here a run ends by its own test or the
-//           budget.
+//           u1, u2 ~ U[0, 1) (σ0 only when the inner optimiser has a `sigma0` option). The first run counts
+//           in neither regime's evaluations, and a small run is capped at half the evaluations of the
+//           latest large run (Hansen 2009; as in DEAP's examples/es/cma_bipop.py, whose MAXITER of the small
+//           regime is 0.5 · last large budget / λ_s): the cap is set as the inner optimiser's `gen` (its
+//           generations, one fewer for its initial population), so it applies when the inner optimiser has a
+//           `gen` option (pagmo_cmaes, pagmo_xnes, …); a smaller `gen` of the inner spec is kept.
 //   random  the inner options unchanged: a new seed and a new uniform start point each time (multistart
 //           for local methods).
 // λ_def is the inner optimiser's own population on the problem (Optimizer::population_size), so ipop and
@@ -23,7 +26,8 @@
 // brackets), so an inner spec may hold arrays or another restart. A bare name needs none
 // (restart:inner=pagmo_cmaes); in JSON, `inner` may also be a spec object {"name": ..., options...}.
 //
-// Every restart goes into the result's "details": index, regime, population, sigma0, seed, start point,
+// Every restart goes into the result's "details": index, regime, population, sigma0, max_generations
+// (bipop's cap of a small run), seed, start point,
 // first evaluation index, evaluations used, best f of the whole run when it ended, and the inner
 // optimiser's stop reason and message (the budget's, for the restart the budget cut short).
 // All restarts share the run's harness: the harness counts and caps, as for any optimiser.
@@ -57,11 +61,12 @@ struct RestartOptions {
 /// One restart as the result records it.
 struct RestartRecord {
   std::size_t index = 0;
-  std::string regime;          ///< "first", "large", "small" (bipop), "random"
-  std::size_t population = 0;  ///< population set on the inner optimiser (0 = its own, unchanged)
-  double sigma0 = 0.0;         ///< sigma0 set on the inner optimiser (0 = its own, unchanged)
-  std::uint64_t seed = 0;      ///< the inner run's seed
-  Point start;                 ///< its start point (empty = the problem's or none)
+  std::string regime;                 ///< "first", "large", "small" (bipop), "random"
+  std::size_t population = 0;         ///< population set on the inner optimiser (0 = its own, unchanged)
+  double sigma0 = 0.0;                ///< sigma0 set on the inner optimiser (0 = its own, unchanged)
+  std::uint64_t max_generations = 0;  ///< bipop small run: `gen` set on the inner optimiser (0 = none)
+  std::uint64_t seed = 0;             ///< the inner run's seed
+  Point start;                        ///< its start point (empty = the problem's or none)
   std::uint64_t first_evaluation = 0;
   std::uint64_t evaluations = 0;
   double best_f = 0.0;  ///< best f of the whole run when this restart ended
@@ -90,6 +95,7 @@ class RestartOptimizer : public LoopOwningOptimizer {
   Spec inner_;                  ///< the inner spec, parsed
   std::string inner_resolved_;  ///< the inner optimiser's own spec() (all its options)
   bool inner_has_sigma0_ = false;
+  bool inner_has_gen_ = false;
   ProblemInfo info_;
   std::vector<RestartRecord> records_;
 };

@@ -1,5 +1,6 @@
 // The restart meta-optimiser: the nested spec grammar (inner=[spec], brackets nest), IPOP's population
-// doubling, BIPOP's regime choice by the evaluations each regime used, random multistart for local
+// doubling, BIPOP's regime choice by the evaluations each regime used (the first run in neither) and its cap
+// on a small run (half the latest large run's evaluations), random multistart for local
 // methods, every restart and its stop reason in the result's details, and, as for every optimiser, the
 // budget cap, same seed same trace and the same result on 1 and 2 threads.
 #include <gtest/gtest.h>
@@ -143,8 +144,10 @@ TEST(Restart, BipopAlternatesByTheBudgetEachRegimeUsed) {
   expect_restarts_tile_the_run(r);
   const nlohmann::json& rs = restarts_of(r);
   ASSERT_GE(rs.size(), 4u);
-  std::uint64_t large = 0, small = 0;
-  std::size_t large_runs = 0, small_runs = 0;
+  // The first run counts in neither regime (Hansen 2009); a small run is capped at half the evaluations
+  // of the latest large run, through the inner `gen` (one generation fewer for the initial population).
+  std::uint64_t large = 0, small = 0, last_large = 0;
+  std::size_t large_runs = 0, small_runs = 0, capped_runs = 0;
   for (std::size_t k = 0; k < rs.size(); ++k) {
     const bool expect_small = k >= 2 && small < large;
     const std::string regime = rs[k]["regime"];
@@ -157,16 +160,31 @@ TEST(Restart, BipopAlternatesByTheBudgetEachRegimeUsed) {
       const double sigma = rs[k]["sigma0"];
       EXPECT_GT(sigma, 0.5 / 100);
       EXPECT_LE(sigma, 0.5);
-      small += rs[k]["evaluations"].get<std::uint64_t>();
+      const double cap = std::max(1.0, std::floor(0.5 * static_cast<double>(last_large) / lambda) - 1.0);
+      EXPECT_EQ(rs[k]["max_generations"].get<double>(), cap) << "restart " << k;
+      // The inner run keeps to it: its initial population and at most `cap` generations of λ.
+      // (cap + 1) λ = ⌊last_large / (2λ)⌋ λ <= last_large / 2 whenever the cap is not the floor of 1.
+      const std::uint64_t used = rs[k]["evaluations"].get<std::uint64_t>();
+      EXPECT_LE(used, static_cast<std::uint64_t>((cap + 1) * lambda)) << "restart " << k;
+      if (cap > 1) {
+        EXPECT_LE(used, last_large / 2) << "restart " << k;
+      }
+      if (used == static_cast<std::uint64_t>((cap + 1) * lambda)) ++capped_runs;
+      small += used;
       ++small_runs;
     } else {
       EXPECT_EQ(lambda, lambda_l);
       EXPECT_FALSE(rs[k].contains("sigma0"));
-      large += rs[k]["evaluations"].get<std::uint64_t>();
+      EXPECT_FALSE(rs[k].contains("max_generations"));
+      if (k > 0) {
+        large += rs[k]["evaluations"].get<std::uint64_t>();
+        last_large = rs[k]["evaluations"].get<std::uint64_t>();
+      }
       ++large_runs;
     }
   }
   EXPECT_GT(small_runs, 0u);
+  EXPECT_GT(capped_runs, 0u);  // the cap does end small runs with this seed
   EXPECT_LT(r.best_f, 1e-6);
 }
 
