@@ -110,7 +110,7 @@ void run(const SimulateArgs& args) {
   std::cout << "case " << config.name << ": " << prepared->traffic().vehicles.size() << " vehicles, "
             << prepared->num_steps() << " steps of " << prepared->time_step_s() << " s, solver "
             << vbtmd::to_string(options.solver) << " (" << prepared->num_modes() << " modes), " << tmds.size()
-            << " TMDs";
+            << (tmds.size() == 1 ? " TMD" : " TMDs");
   if (!tmds.empty()) {
     std::cout << ": mu total " << mu_total << ", masses";
     for (const auto& t : tmds) std::cout << " " << t.mass_kg;
@@ -131,7 +131,8 @@ void run(const SimulateArgs& args) {
     const vbtmd::TmdComparison c = vbtmd::simulate_with_and_without(*prepared, tmds, options);
     std::cout << "without TMD (" << c.without_tmd.wall_time_s << " s):\n";
     for (const auto& p : c.without_tmd.points) print_point(p);
-    std::cout << "with " << tmds.size() << " TMDs (" << c.with_tmd.wall_time_s << " s):\n";
+    std::cout << "with " << tmds.size() << (tmds.size() == 1 ? " TMD (" : " TMDs (") << c.with_tmd.wall_time_s
+              << " s):\n";
     for (const auto& p : c.with_tmd.points) print_point(p);
     std::cout << "damping rates (reference point: " << config.reference_point
               << "): beta = (D_max - D_z)/(D_max - D_0), D reduction = (D_max - D_z)/D_max, A reduction = "
@@ -176,7 +177,8 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option(
       "--tmd", args->tmd_spec,
       "TMD design n=..,mu=..,alpha=..,zeta=.. on the case's layout; mu = TOTAL mass ratio of the n TMDs "
-      "(mu_each=.. per TMD)");
+      "(mu_each=.. per TMD); keys left out keep the case's design (hongqi: n=3, mu 0.03, alpha 1.0237, zeta "
+      "0.0134), or without one 3 TMDs of mu 0.03 at its Den Hartog point");
   cmd->add_flag("--no-tmd", args->no_tmd, "simulate without TMDs");
   cmd->add_option("--solver", args->solver, "fast or reference (default: the case's)");
   auto* speed = cmd->add_option("--speed-kmh", args->speed_kmh, "override every vehicle's speed (km/h), > 0");

@@ -77,7 +77,7 @@ const optim::OptionTable<VbtmdOptions>& vbtmd_option_table() {
            "simulation case: shipped name (configs/cases/NAME.json) or path"},
           {"layout", &VbtmdOptions::layout,
            "distributed: n identical TMDs, variables {mu (total), alpha, zeta}; independent: (mu_k, alpha_k, "
-           "zeta_k) per TMD, mu_k each TMD's own"},
+           "zeta_k) per TMD, mu_k each TMD's own, in [mu_min/n, mu_max/n]"},
           {"tmds", &VbtmdOptions::tmds, "number of TMDs; 0 = the case's count"},
           {"objective", &VbtmdOptions::objective,
            "displacement (peak vertical displacement D_z, mm), acceleration (peak vertical acceleration A_z, "

@@ -33,7 +33,7 @@ jobs=()
 queue() { jobs+=("$*"); }
 
 if [[ $what == simulate || $what == all ]]; then
-  vaps=$(design "VAPS (DH mu 0.03)")
+  vaps=$(design "VAPS (DH, mu total 0.03)")
   dh=$(design "DH single-variable (3 TMDs)")
   queue "$bin simulate --case hongqi --no-tmd --out $out/simulate_no_tmd.json"
   queue "$bin simulate --case hongqi --tmd $(tmd_of "$vaps") --out $out/simulate_vaps_table3.json"
@@ -60,8 +60,8 @@ if [[ $what == optimize || $what == all ]]; then
   queue "$bin optimize --problem 'vbtmd:$box,objective=mix,weight=1,point=max(mid_main_span;mid_main_span_lane)' --optimizer 'vaps' --budget 600 --cache --out $out/optimize_vaps_both_relative.json"
   # The 9-variable VAPS design and Table 3's VAPS design on road samples and speeds they were not
   # optimised for: one evaluation each (the start).
-  nine=$(design "VAPS (DH mu 0.03)" independent)
-  three=$(design "VAPS (DH mu 0.03)")
+  nine=$(design "VAPS (DH, mu total 0.03)" independent)
+  three=$(design "VAPS (DH, mu total 0.03)")
   for c in seeds=[1] seeds=[2] seeds=[3] seeds=[4] seeds=[5] speeds_kmh=[40] speeds_kmh=[45] speeds_kmh=[55] \
     speeds_kmh=[60] speeds_kmh=[90] speeds_kmh=[100]; do
     tag=$(echo "$c" | tr -d '[]' | tr = _)

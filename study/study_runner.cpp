@@ -105,6 +105,12 @@ Json path_json(const MethodRun& run, const ResponseRecorder& rec, const ToDesign
           {"unique_evaluations", run.result.unique_evaluations}};
 }
 
+// A variable's CSV column: the distributed problems' "mu" is the TOTAL mass ratio of the n TMDs, so its
+// column says so (mu_total); the independent layout's mu_k (TMD k's own), alpha and zeta keep their names.
+std::string csv_column(const std::string& variable) {
+  return variable == "mu" ? "mu_total" : variable;
+}
+
 CsvTable path_csv(const Json& runs, const std::vector<std::string>& variable_names) {
   std::size_t dim = 0;
   for (const Json& p : runs)
@@ -112,7 +118,8 @@ CsvTable path_csv(const Json& runs, const std::vector<std::string>& variable_nam
   // run: 1-based position in the JSON's runs list; evaluation: 1-based, as everywhere.
   CsvTable t{{"run", "evaluation", "peak_displacement_mm", "best_peak_displacement_mm"}, {}};
   for (std::size_t k = 0; k < dim; ++k)
-    t.header.push_back(k < variable_names.size() ? variable_names[k] : "x" + std::to_string(k + 1));
+    t.header.push_back(k < variable_names.size() ? csv_column(variable_names[k])
+                                                 : "x" + std::to_string(k + 1));
   t.header.push_back("peak_acceleration_m_s2");
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const Json& p = runs[r];
@@ -439,7 +446,7 @@ MethodGroup section_dh(Context& ctx) {
   for (int k = 0; k < 3; ++k) {
     Json designs{{"1 TMD", one.curves[vars[k]]}};
     if (n != 1) designs[std::to_string(n) + " TMDs"] = many.curves[vars[k]];
-    CsvTable csv{{"design_tmds", vars[k], "peak_displacement_mm"}, {}};
+    CsvTable csv{{"design_tmds", csv_column(vars[k]), "peak_displacement_mm"}, {}};
     for (const auto& [tmds, curves] : std::vector<std::pair<double, const Json*>>{
              {1.0, &one.curves[vars[k]]}, {double(n), &many.curves[vars[k]]}}) {
       if (tmds != 1.0 && n == 1) break;
@@ -461,12 +468,12 @@ void section_surfaces(Context& ctx) {
   const std::size_t pa = static_cast<std::size_t>(s.points.front());
   const std::size_t pz = static_cast<std::size_t>(s.points.back());
   Json surfaces = Json::array();
-  CsvTable csv{{"mu", "alpha", "zeta", "peak_displacement_mm"}, {}};
+  CsvTable csv{{"mu_total", "mu_each", "alpha", "zeta", "peak_displacement_mm"}, {}};
   for (double mu : s.mu_values) {
     const FixedVariablesProblem view(ctx.table, {mu, std::nullopt, std::nullopt});
     const ToDesign to_design = [&](const optim::Point& x) { return view.full_point(x); };
     MethodRequest g =
-        request(ctx, "surface mu " + optim::format_number(mu),
+        request(ctx, "surface mu total " + optim::format_number(mu),
                 "grid:points=[" + std::to_string(pa) + ";" + std::to_string(pz) + "]", 0, std::nullopt);
     g.budget = 0;
     const MethodRun grid = run_method(view, *ctx.table, to_design, g, ctx.progress);
@@ -478,13 +485,14 @@ void section_surfaces(Context& ctx) {
       f[i % pa][i / pa] = e.f;
       alphas[i % pa] = e.x[0];
       zetas[i / pa] = e.x[1];
-      csv.rows.push_back({mu, e.x[0], e.x[1], e.f});
+      csv.rows.push_back({mu, mu / static_cast<double>(ctx.config.tmds), e.x[0], e.x[1], e.f});
     }
     const problems::DenHartogPoint dh = problems::den_hartog_point(mu);
-    const MethodRun ps = run_method(view, *ctx.table, to_design,
-                                    request(ctx, "PS on (alpha, zeta) at mu " + optim::format_number(mu),
-                                            s.ps_spec, 0, optim::Point{dh.alpha, dh.zeta}),
-                                    ctx.progress);
+    const MethodRun ps =
+        run_method(view, *ctx.table, to_design,
+                   request(ctx, "PS on (alpha, zeta) at mu total " + optim::format_number(mu), s.ps_spec, 0,
+                           optim::Point{dh.alpha, dh.zeta}),
+                   ctx.progress);
     Json path{{"alpha", Json::array()}, {"zeta", Json::array()}, {"peak_displacement_mm", Json::array()}};
     for (const auto& e : ps.result.trace) {
       path["alpha"].push_back(e.x[0]);
@@ -845,12 +853,18 @@ void run_study(const StudyConfig& config, const StudyOptions& options, std::ostr
   md +=
       "\nThe DH row's best design comes from the DH ranges' problem (same case); the other rows run on the "
       "box "
-      "μ ∈ [" +
+      "μ total ∈ [" +
       optim::format_number(config.box.mu.lower) + ", " + optim::format_number(config.box.mu.upper) +
       "], α ∈ [" + optim::format_number(config.box.alpha.lower) + ", " +
       optim::format_number(config.box.alpha.upper) + "], ζ ∈ [" +
-      optim::format_number(config.box.zeta.lower) + ", " + optim::format_number(config.box.zeta.upper) +
-      "]. Wall time of the whole study: " + optim::format_duration(total_s) + " on " +
+      optim::format_number(config.box.zeta.lower) + ", " + optim::format_number(config.box.zeta.upper) + "]" +
+      (independent.empty()
+           ? std::string()
+           : " (the independent TMDs: each μ_k ∈ [" +
+                 optim::format_number(config.box.mu.lower / static_cast<double>(config.tmds)) + ", " +
+                 optim::format_number(config.box.mu.upper / static_cast<double>(config.tmds)) +
+                 "], the same α and ζ)") +
+      ". Wall time of the whole study: " + optim::format_duration(total_s) + " on " +
       std::to_string(options.threads) + " thread(s).\n";
   optim::write_text_atomic((std::filesystem::path(options.out_dir) / "table3.md").string(), md);
 

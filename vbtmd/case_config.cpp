@@ -13,7 +13,9 @@ namespace tmdopt::vbtmd {
 
 namespace {
 
-std::string num(double v) { return base::number_text(v); }
+std::string num(double v) {
+  return base::number_text(v);
+}
 
 /// The layout a case gets when it names none: at the bridge's reference deck point (where its modal
 /// masses are normalised), spread over ±8 m or the deck, whichever is narrower. For the reference bridge
@@ -44,10 +46,11 @@ TmdLayout read_layout(const ConfigReader& r, TmdLayout l) {
 // One device's ratios: its own mass ratio is `mu_each`; `mu` is refused because tmdopt's μ is always the
 // total of a design (issue 14), and a bare `mu` beside a device would read as either.
 TmdRatios read_device_ratios(const ConfigReader& r) {
-  if (r.has("mu"))
-    r.fail("mu",
-           "is not accepted for a device: write its own mass ratio as mu_each (in tmdopt mu always means "
-           "the total mass ratio of a design)");
+  for (const char* key : {"mu", "mu_total"})
+    if (r.has(key))
+      r.fail(key,
+             "is not accepted for a device: write its own mass ratio as mu_each (in tmdopt mu and mu_total "
+             "mean the total mass ratio of a design of several TMDs)");
   TmdRatios t;
   t.mu = r.positive("mu_each");
   t.alpha = r.positive("alpha");
@@ -64,8 +67,14 @@ TmdDesign read_design(const ConfigReader& d) {
         "is no longer accepted: it meant each TMD's mass ratio, while tmdopt's mu is now the total of the n "
         "TMDs everywhere; write mu_total (all TMDs together) or mu_each (per TMD), got " +
             d.raw("mu").dump());
-  if (d.has("mu_total") == d.has("mu_each"))
-    d.fail("mu_total", "give exactly one of mu_total (all TMDs together) and mu_each (per TMD)");
+  if (d.has("mu_total") && d.has("mu_each"))
+    d.fail("mu_total",
+           "and mu_each are both given: give exactly one (mu_total: all TMDs together; mu_each: "
+           "per TMD)");
+  if (!d.has("mu_total") && !d.has("mu_each"))
+    d.fail("mu_total",
+           "is missing: give the design's mass as mu_total (all TMDs together) or mu_each (per "
+           "TMD)");
   TmdDesign design;
   design.n = d.positive_integer("n");
   design.mu_total = d.has("mu_total") ? d.positive("mu_total") : d.positive("mu_each") * design.n;

@@ -1,8 +1,9 @@
 // One TMD design means one thing (issue 14): the same design — n TMDs of total mass ratio μ 0.03, α 1.0237,
 // ζ 0.0134, the paper's DH-based design for n = 3 — given to `tmdopt simulate --tmd` (as mu and as mu_each),
-// to a case file's tmds.design (as mu_total and as mu_each), to `tmdopt optimize --budget 1 --start` and to
-// the study's Table 3 (comparison.designs) gives the same D_z to round-off, for n = 1 and n = 3. Every
-// path runs the built binary, on a miniature of the reference case (2 trucks, 10 modes, Δt = 10 ms, the
+// to a case file's tmds.design (as mu_total and as mu_each), to `tmdopt optimize --budget 1 --start` (the
+// distributed layout, and the independent one with every TMD at μ/n) and to the study's Table 3
+// (comparison.designs) gives the same D_z to round-off, for n = 1 and n = 3; vbtmd_dh's μ is the total too.
+// Every path runs the built binary, on a miniature of the reference case (2 trucks, 10 modes, Δt = 10 ms, the
 // fast solver) so that the whole check takes seconds. A run with each TMD at μ 0.03 (three times the mass:
 // the old reading of `--tmd n=3,mu=0.03`) must differ, so the test can tell the two readings apart.
 #include <gtest/gtest.h>
@@ -112,6 +113,29 @@ void check_one_design(int n) {
   const Json& described = opt_json["best_x_description"];
   EXPECT_DOUBLE_EQ(described["mu_total"].get<double>(), kMuTotal);
   EXPECT_DOUBLE_EQ(described["mu_each"].get<double>(), kMuTotal / n);
+  // 3b. the independent layout with every TMD at μ/n: x = {μ/n, α, ζ} per TMD, the same design.
+  std::string each_start;
+  for (int k = 0; k < n; ++k)
+    each_start += (k > 0 ? "," : "") + OneDesign::number(kMuTotal / n) + "," + OneDesign::number(kAlpha) +
+                  "," + OneDesign::number(kZeta);
+  const std::string ind = (OneDesign::dir_ / ("independent" + sn + ".json")).string();
+  OneDesign::tmdopt({"optimize", "--problem", "vbtmd:case=" + bare + ",tmds=" + sn + ",layout=independent",
+                     "--optimizer", "ps", "--budget", "1", "--start", each_start, "--out", ind});
+  const Json ind_json = OneDesign::read_json(ind);
+  const double d_ind = ind_json["best_f"].get<double>();
+  EXPECT_NEAR(ind_json["best_x_description"]["mu_total"].get<double>(), kMuTotal, 1e-15);
+  // 3c. vbtmd_dh's one variable is the total too: at μ it is simulate's design of μ total at the Den
+  // Hartog point of the total, α = 1/(1 + μ), ζ = sqrt(3μ / (8 (1 + μ)³)) (the paper's form).
+  const std::string dh = (OneDesign::dir_ / ("dh" + sn + ".json")).string();
+  OneDesign::tmdopt({"optimize", "--problem", "vbtmd_dh:case=" + bare + ",tmds=" + sn, "--optimizer", "ps",
+                     "--budget", "1", "--start", OneDesign::number(kMuTotal), "--out", dh});
+  const double dh_alpha = 1.0 / (1.0 + kMuTotal);
+  const double dh_zeta = std::sqrt(3.0 * kMuTotal / (8.0 * std::pow(1.0 + kMuTotal, 3)));
+  const double d_dh_sim = OneDesign::simulate_mm(
+      "dh_sim" + sn,
+      {"--case", bare, "--tmd",
+       "n=" + sn + ",mu=0.03,alpha=" + OneDesign::number(dh_alpha) + ",zeta=" + OneDesign::number(dh_zeta)});
+  EXPECT_NEAR(OneDesign::read_json(dh)["best_f"].get<double>(), d_dh_sim, 1e-9 * d_dh_sim);
   // 4. the study's Table 3 row of the design (a minimal study: every section, one or two points each).
   const Json study = {
       {"case", bare},
@@ -154,6 +178,7 @@ void check_one_design(int n) {
   EXPECT_NEAR(d_case, d_tmd, tol);
   EXPECT_NEAR(d_case_each, d_tmd, tol);
   EXPECT_NEAR(d_opt, d_tmd, tol);
+  EXPECT_NEAR(d_ind, d_tmd, tol);
   EXPECT_NEAR(d_study, d_tmd, tol);
   // The simulate JSON states the mass both ways and per device in kg.
   const Json sim = OneDesign::read_json(OneDesign::dir_ / ("tmd" + sn + ".json"));

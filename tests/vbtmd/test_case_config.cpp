@@ -127,10 +127,10 @@ TEST(CaseConfig, InvalidCasesNameTheFieldAndValue) {
   {
     auto j = small_case();
     j["tmds"]["design"]["mu_each"] = 0.01;
-    expect_error(j, "tmds.design.mu_total give exactly one of mu_total (all TMDs together) and mu_each");
+    expect_error(j, "tmds.design.mu_total and mu_each are both given: give exactly one");
     j["tmds"]["design"].erase("mu_total");
     j["tmds"]["design"].erase("mu_each");
-    expect_error(j, "give exactly one of mu_total");
+    expect_error(j, "tmds.design.mu_total is missing: give the design's mass as mu_total");
   }
   {
     auto j = small_case();
@@ -138,6 +138,10 @@ TEST(CaseConfig, InvalidCasesNameTheFieldAndValue) {
     j["tmds"]["devices"] =
         nlohmann::json::parse(R"([{"s_m": 74, "e_m": 0, "mu": 0.01, "alpha": 1, "zeta": 0}])");
     expect_error(j, "tmds.devices[0].mu is not accepted for a device: write its own mass ratio as mu_each");
+    j["tmds"]["devices"][0].erase("mu");
+    j["tmds"]["devices"][0]["mu_total"] = 0.01;  // a device has no total: the same refusal, with the reason
+    expect_error(
+        j, "tmds.devices[0].mu_total is not accepted for a device: write its own mass ratio as mu_each");
   }
   {
     auto j = small_case();
