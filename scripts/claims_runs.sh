@@ -94,4 +94,6 @@ jobs=("${todo[@]}")
 printf '%s\n' "${jobs[@]}" | xargs -d '\n' -P 2 -I{} sh -c '{} > /dev/null'
 echo "claims_runs: wrote $(ls "$out" | wc -l) files in $out"
 # The simulate outputs without their time histories (5 MB a file; the README quotes peaks and rates).
-/usr/bin/python3 scripts/strip_histories.py "$out"/simulate_*.json
+shopt -s nullglob
+sims=("$out"/simulate_*.json)
+if ((${#sims[@]})); then /usr/bin/python3 scripts/strip_histories.py "${sims[@]}"; fi
