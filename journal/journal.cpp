@@ -117,9 +117,13 @@ Journal::Journal(const std::string& dir, JournalIdentity identity, Mode mode)
   db_ = std::make_unique<Database>(file_);
   // A process killed while it created the journal leaves a file without the schema (one transaction):
   // that journal holds nothing yet.
-  const auto schema =
-      db_->prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
-  const bool has_schema = schema->step() && schema->int64(0) > 0;
+  bool has_schema = false;
+  {  // the statement is finalized before the connection may be reopened below (sqlite3_close refuses a
+     // connection with a live statement, and the connection would leak)
+    const auto schema =
+        db_->prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
+    has_schema = schema->step() && schema->int64(0) > 0;
+  }
   resumed_ = mode == Mode::kResume && exists && has_schema;
   if (mode == Mode::kResume && exists && !has_schema) {
     db_.reset();

@@ -91,7 +91,9 @@ Database::Database(const std::string& file) : file_(file) {
 }
 
 Database::~Database() {
-  sqlite3_close(db_);
+  // close_v2: should a statement still be alive, the connection is freed when it is finalized, instead of
+  // sqlite3_close's SQLITE_BUSY, which leaves the connection open for good.
+  sqlite3_close_v2(db_);
 }
 
 void Database::exec(const std::string& sql) {

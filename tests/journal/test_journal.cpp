@@ -195,6 +195,23 @@ TEST(Journal, ResumeUnderSeveralRanksIsRefusedNamingWhatToDo) {
   }
 }
 
+// A process killed while it created its journal leaves a database without the schema: resuming it starts
+// a new journal (nothing to restore) and closes the first connection properly (under ASan a leaked
+// connection fails this test: Resume.KilledSuite… found it in CI, kill 7 at 0.39 s).
+TEST(Journal, AJournalWithoutItsSchemaIsStartedAgain) {
+  const fs::path dir = scratch("no_schema");
+  {
+    Database half(
+        (dir / Journal::kFileName).string());  // the file exists, the schema's transaction never ran
+    half.exec("PRAGMA user_version = 1");
+  }
+  ASSERT_TRUE(fs::exists(dir / Journal::kFileName));
+  Journal j(dir.string(), identity(10), Journal::Mode::kResume);
+  EXPECT_FALSE(j.resumed());
+  EXPECT_EQ(j.finished_at_open(), 0u);
+  EXPECT_FALSE(j.finished("0|a|b|seed 1").has_value());
+}
+
 TEST(Journal, FinishedRunIsRestoredAndItsKeyAskedOnce) {
   const fs::path dir = scratch("finished");
   CountingSphere p;
