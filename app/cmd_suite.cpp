@@ -81,23 +81,20 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
             << " evaluations"
             << (campaign.has_target ? ", target " + campaign.target.describe() : std::string())
             << ", COCO's 51 targets, " << (threads > 0 ? threads : campaign.threads) << " threads\n";
-  // Under mpirun: whole runs spread over the ranks; rank 0 alone owns the folder and writes (the others
-  // return from run_campaign with nothing to write). The journal (--resume) is kept by one process only:
-  // with several ranks the runs are computed elsewhere than where they would be journaled.
+  // Under mpirun: whole runs spread over the ranks; rank 0 alone owns the folder, writes, and keeps the
+  // journal, which the other ranks' runs reach in parts (the others return from run_campaign with nothing
+  // to write). So --resume works under mpirun too, with any number of processes: the finished runs are
+  // restored, the others run again (an interrupted run of another rank from its seed).
   const parallel::Communicator& ranks = parallel::world();
-  journal::check_resume_ranks("suite", resume, ranks.size());
   std::optional<journal::JournaledFolder> folder;
-  std::optional<optim::OutputDir> out_dir;
-  if (ranks.size() == 1) {
+  if (ranks.is_root()) {
     folder.emplace(journal::open_journaled_folder(campaign.out, "suite", campaign.to_json(), resume,
                                                   overwrite, std::cerr));
     if (folder->dir.previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
-    optim::enable_graceful_stop(
-        optim::kGraceS);  // SIGINT/SIGTERM: finish the evaluations in flight, then stop
-  } else if (ranks.is_root()) {
-    out_dir.emplace(optim::OutputDir::claim(campaign.out, "suite", campaign.to_json(), overwrite));
-    if (out_dir->previous() == optim::OutputDir::Previous::kReplaced) remove_run_files(campaign.out);
   }
+  // SIGINT/SIGTERM: finish the evaluations in flight, then stop (one process; under mpirun a signal ends
+  // the job, and the journal holds what reached rank 0).
+  if (ranks.size() == 1) optim::enable_graceful_stop(optim::kGraceS);
   const experiment::CampaignReport report =
       experiment::run_campaign(campaign, problems::problem_registry(), optim::optimizer_registry(), std::cerr,
                                threads, folder ? folder->journal.get() : nullptr, ranks);
@@ -112,10 +109,7 @@ void run_suite(const std::string& campaign_file, const std::string& threads_text
   std::cout << "\n";
   const nlohmann::json finished = {{"runs", report.runs.size()},
                                    {"failed_evaluations", failed_evaluations(report.runs)}};
-  if (folder)
-    folder->finish(finished);
-  else
-    out_dir->finish(finished);
+  folder->finish(finished);
   if (!plots) return;
   if (!report.ecdf_json_path.empty())
     plot("plot_ecdf.py", report.ecdf_json_path,

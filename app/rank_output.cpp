@@ -44,6 +44,7 @@ int fail_job(const parallel::Communicator& ranks, const std::string& line, int c
     (void)written;  // nothing more to do if even this fails
   }
   ranks.abort(code);
+  return code;  // not reached (abort ends every process); GCC does not see [[noreturn]] through the virtual
 }
 
 }  // namespace tmdopt::app

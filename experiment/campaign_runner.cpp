@@ -9,6 +9,7 @@
 #include <mutex>
 #include <ostream>
 #include <set>
+#include <stdexcept>
 
 #include "experiment/coco_export.hpp"
 #include "experiment/ioh_export.hpp"
@@ -55,9 +56,8 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
                             const optim::Registry<optim::Optimizer>& optimizers, std::ostream& log,
                             unsigned threads_override, journal::Journal* journal,
                             const parallel::Communicator& ranks) {
-  if (journal != nullptr && ranks.size() > 1)
-    throw optim::InvalidOption("a campaign's journal is kept by one process; got " +
-                               std::to_string(ranks.size()) + " ranks");
+  if (journal != nullptr && !ranks.is_root())
+    throw std::logic_error("run_campaign: the journal is rank 0's (the others pass none)");
   // Everything that can be wrong is found before the first run.
   std::vector<PreparedProblem> prepared;
   for (auto& meta : campaign.expand()) {
@@ -113,21 +113,51 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
   CampaignReport report;
   report.runs.resize(jobs.size());
   report.histories.resize(jobs.size());
-  // With a journal (one process): each run's log, held from its run to its delivery.
+  // With a journal (rank 0): each run's log, held from its run to its delivery (runs computed on rank 0;
+  // another rank's runs are journaled when they reach rank 0, without their evaluations).
   std::vector<std::unique_ptr<journal::RunLog>> run_logs(jobs.size());
   std::vector<std::string> encoded_results(jobs.size());
+  const auto run_key = [&](std::size_t k) {
+    const Job& job = jobs[k];
+    return std::to_string(k) + "|" + prepared[job.problem].meta.spec + "|" +
+           campaign.optimizers[job.optimizer] + "|seed " + std::to_string(job.seed);
+  };
+  // The journal (journal/journal.hpp): a finished run is restored from its recorded result, not run; rank 0
+  // reads which are, and every rank learns it (the runs left are what run_jobs spreads).
+  std::vector<std::optional<std::string>> restored(jobs.size());
+  std::string finished_flags(jobs.size(), '\0');
+  if (journal)
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      restored[k] = journal->finished(run_key(k));
+      if (restored[k] && campaign.run_files && !fs::exists(out / jobs[k].file)) restored[k].reset();  // gone
+      finished_flags[k] = restored[k] ? 1 : 0;
+    }
+  if (ranks.size() > 1) finished_flags = ranks.broadcast(finished_flags);
+  if (finished_flags.size() != jobs.size())
+    throw std::runtime_error("parallel: rank 0 has " + std::to_string(finished_flags.size()) +
+                             " runs, this rank " + std::to_string(jobs.size()));
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    if (finished_flags[k] == 0) todo.push_back(k);
+
   optim::DistributedJobs<FinishedRun> work;
-  work.count = jobs.size();
+  work.count = todo.size();
   // Expected cost of a run: its evaluation budget times the dimension (a bbob evaluation and most
   // optimisers' work per evaluation grow with D); runs that stop at a target end sooner.
-  for (const Job& job : jobs) {
-    const std::size_t d = prepared[job.problem].dimension;
+  for (std::size_t k : todo) {
+    const std::size_t d = prepared[jobs[k].problem].dimension;
     work.cost.push_back(static_cast<double>(campaign.budget_for(d)) *
                         static_cast<double>(std::max<std::size_t>(d, 1)));
   }
+  // Under mpirun the other ranks' runs reach rank 0 (its outputs and journal) in parts, so a killed job
+  // loses at most the part in progress: about 2 runs per thread of every rank in a part, at most 64 parts
+  // (each part waits for its slowest rank; optim/distributed_jobs.hpp). Every rank computes the same.
+  if (ranks.size() > 1)
+    work.rounds = std::clamp<std::size_t>(todo.size() / (std::size_t{2} * ranks.size() * threads), 1, 64);
   work.encode = encode_run;
   work.decode = decode_run;
-  work.run = [&](std::size_t k) {
+  work.run = [&](std::size_t t) {
+    const std::size_t k = todo[t];
     const Job& job = jobs[k];
     const PreparedProblem& p = prepared[job.problem];
     const std::string& ospec = campaign.optimizers[job.optimizer];
@@ -147,27 +177,11 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     // generator (optim/random_start.hpp), at the run's seed
     if (!p.meta.suite.empty() || campaign.random_start)
       req.start = optim::random_start_point(p.instance->bounds(), job.seed);
-    // The journal (journal/journal.hpp): a finished run is restored from its recorded result, an
-    // unfinished one is replayed from its recorded evaluations and goes on.
-    const std::string key =
-        std::to_string(k) + "|" + req.problem + "|" + ospec + "|seed " + std::to_string(job.seed);
-    std::optional<std::string> recorded = journal ? journal->finished(key) : std::nullopt;
-    if (recorded && campaign.run_files && !fs::exists(out / job.file)) recorded.reset();  // its file is gone
-    if (recorded) {
-      // What the campaign keeps of a run (its summary and history; its file is on disk), exactly as it
-      // was delivered the first time: not the whole Result, whose trace would make a bbob campaign's
-      // journal gigabytes.
-      try {
-        return decode_run(*recorded);
-      } catch (const std::exception& e) {
-        throw journal::JournalError("journal: run '" + key + "': unreadable record (" + e.what() +
-                                    "); start again with --overwrite");
-      }
-    }
+    // An unfinished run is replayed from its recorded evaluations (those rank 0 journaled) and goes on.
     // Only costly evaluations are journaled (journal.hpp, Evaluations::kCostly): an interrupted run of
     // cheap ones is computed again on resume.
     std::unique_ptr<journal::RunLog> run_log;
-    if (journal) run_log = journal->begin_run(key, journal::Journal::Evaluations::kCostly);
+    if (journal) run_log = journal->begin_run(run_key(k), journal::Journal::Evaluations::kCostly);
     req.log = run_log.get();
     std::unique_ptr<optim::Problem> own;
     if (!p.instance->thread_safe() && threads > 1) own = problems.create(p.meta.spec);
@@ -222,7 +236,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
   // Rank 0, one finished run at a time (its own as they end, the other ranks' after the gather): the
   // run's file (not for a run restored from the journal: its file is there), its journal entry, its line
   // or the progress display, and its slot in the report.
-  work.deliver = [&](std::size_t k, FinishedRun&& done) {
+  const auto deliver = [&](std::size_t k, FinishedRun&& done, bool from_journal) {
     const PreparedProblem& p = prepared[jobs[k].problem];
     const optim::RunSummary& s = done.summary;
     if (campaign.run_files && !done.record.is_null())
@@ -231,6 +245,9 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
       journal->finish_run(*run_logs[k], encoded_results[k], /*keep_evaluations=*/false);
       run_logs[k].reset();
       encoded_results[k].clear();
+    } else if (journal && !from_journal) {  // another rank's run: journaled as delivered, its file aside
+      done.record = nullptr;
+      journal->record_finished(run_key(k), encode_run(done));
     }
     if (run_lines) {
       std::lock_guard<std::mutex> lock(log_mutex);
@@ -249,9 +266,27 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     report.runs[k] = std::move(done.summary);
     report.histories[k] = std::move(done.history);
   };
+  // Restored runs first: what the campaign keeps of a run (its summary and history; its file is on disk),
+  // exactly as it was delivered the first time — not the whole Result, whose trace would make a bbob
+  // campaign's journal gigabytes.
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (!restored[k]) continue;
+    FinishedRun done;
+    try {
+      done = decode_run(*restored[k]);
+    } catch (const std::exception& e) {
+      throw journal::JournalError("journal: run '" + run_key(k) + "': unreadable record (" + e.what() +
+                                  "); start again with --overwrite");
+    }
+    restored[k].reset();
+    deliver(k, std::move(done), /*from_journal=*/true);
+  }
+  work.deliver = [&](std::size_t t, FinishedRun&& done) { deliver(todo[t], std::move(done), false); };
   const optim::JobsTiming timing = optim::run_jobs(ranks, threads, work);
   if (!ranks.is_root()) return CampaignReport{};
-  if (ranks.size() > 1) log << "tmdopt suite: " << timing.describe(jobs.size(), threads) << "\n";
+  if (ranks.size() > 1)
+    log << "tmdopt suite: " << timing.describe(todo.size(), threads)
+        << (work.rounds > 1 ? ", in " + std::to_string(work.rounds) + " parts" : std::string()) << "\n";
   if (!run_lines) progress.finish();
 
   // Listed problems: the per-cell statistics and the single-target ECDF of before.

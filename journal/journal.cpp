@@ -293,17 +293,26 @@ void Journal::finish_run(RunLog& log, const std::string& payload, bool keep_eval
                        " recorded evaluations were never asked for when it was replayed (the optimiser "
                        "asked other points: the journal does not describe this code's run); start again "
                        "with --overwrite");
+  insert_finished(log.run(), log.next_seq_, payload, keep_evaluations);
+}
+
+void Journal::record_finished(const std::string& run, const std::string& payload) {
+  insert_finished(run, 0, payload, /*keep_evaluations=*/false);
+}
+
+void Journal::insert_finished(const std::string& run, std::uint64_t evaluations, const std::string& payload,
+                              bool keep_evaluations) {
   std::lock_guard<std::mutex> lock(mutex_);
   db_->exec("BEGIN IMMEDIATE");
   try {
-    insert_run_->bind(1, log.run())
-        .bind(2, static_cast<std::int64_t>(log.next_seq_))
+    insert_run_->bind(1, run)
+        .bind(2, static_cast<std::int64_t>(evaluations))
         .bind(3, optim::utc_now())
         .bind_blob(4, payload.data(), payload.size());
     insert_run_->step();
     insert_run_->reset();
     if (!keep_evaluations) {
-      delete_evaluations_->bind(1, log.run());
+      delete_evaluations_->bind(1, run);
       delete_evaluations_->step();
       delete_evaluations_->reset();
     }

@@ -126,10 +126,13 @@ class Journal {
   /// has recorded evaluations keeps journaling them, whatever `which`.
   std::unique_ptr<RunLog> begin_run(const std::string& run, Evaluations which = Evaluations::kAll);
   /// Commits the run's last evaluations and records it as finished with `payload` (its encoded result);
-  /// with keep_evaluations false its evaluation rows are dropped (the payload holds what the runner needs). Throws
-  /// JournalError when recorded evaluations of the run were never asked for on replay (the optimiser
+  /// with keep_evaluations false its evaluation rows are dropped (the payload holds what the runner needs).
+  /// Throws JournalError when recorded evaluations of the run were never asked for on replay (the optimiser
   /// asked other points: the journal does not describe this code's run).
   void finish_run(RunLog& log, const std::string& payload, bool keep_evaluations);
+  /// Records `run` as finished with `payload` when it was computed where this journal kept no log of it
+  /// (another rank of an MPI job): any evaluations an earlier process journaled for it are dropped.
+  void record_finished(const std::string& run, const std::string& payload);
   /// A run's recorded evaluations in record order (kept by finish_run with keep_evaluations).
   std::vector<optim::LoggedEvaluation> evaluations(const std::string& run);
 
@@ -138,6 +141,8 @@ class Journal {
   void append(const std::string& run, std::uint64_t first_seq,
               const std::vector<optim::LoggedEvaluation>& es);
   std::vector<optim::LoggedEvaluation> evaluations_locked(const std::string& run);
+  void insert_finished(const std::string& run, std::uint64_t evaluations, const std::string& payload,
+                       bool keep_evaluations);
   void create_schema(const JournalIdentity& id);
   void check_identity(const JournalIdentity& id);
 

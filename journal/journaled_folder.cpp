@@ -23,11 +23,14 @@ void check_resume_flags(bool resume, bool overwrite) {
 
 void check_resume_ranks(const std::string& command, bool resume, unsigned ranks) {
   if (resume && ranks > 1)
-    throw optim::InvalidOption("--resume needs one process: under mpirun no journal is kept (got " +
+    throw optim::InvalidOption("--resume of a " + command +
+                               " needs one process: under mpirun it keeps no journal (got " +
                                std::to_string(ranks) +
                                " processes), so the folder of a run under mpirun has none to continue; run "
                                "it again with --overwrite, or resume as one process (`tmdopt " +
-                               command + " ... --resume`) a folder that one process journaled");
+                               command +
+                               " ... --resume`) a folder that one process journaled (a suite "
+                               "keeps its journal and resumes under mpirun too)");
 }
 
 JournaledFolder open_journaled_folder(const std::string& dir, const std::string& command,

@@ -32,9 +32,10 @@ struct JournaledFolder {
 
 /// Throws InvalidOption when both are given (called first, before anything is printed or claimed).
 void check_resume_flags(bool resume, bool overwrite);
-/// Throws InvalidOption when `resume` is asked of `command` ("suite", "study") running on `ranks` > 1
-/// processes: no journal is kept under mpirun (the runs are computed on ranks other than the one that would
-/// journal them), so the message says what works instead.
+/// Throws InvalidOption when `resume` is asked of `command` (the study) running on `ranks` > 1 processes:
+/// a study keeps no journal under mpirun (its runs' evaluations are computed on ranks other than the one
+/// that would journal them), so the message says what works instead. A suite journals under mpirun (its
+/// finished runs reach rank 0 in parts) and does not call this.
 void check_resume_ranks(const std::string& command, bool resume, unsigned ranks);
 
 /// `manifest_config` is what the manifest records (the command's configuration); the journal's identity

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
 
 namespace tmdopt::optim {
 
@@ -45,6 +46,26 @@ std::vector<unsigned> assign_jobs(const std::vector<double>& cost, unsigned rank
     ++load[r].second;
   }
   return owner;
+}
+
+std::vector<std::size_t> part_bounds(const std::vector<std::size_t>& jobs, const std::vector<double>& cost,
+                                     std::size_t parts) {
+  if (parts == 0) throw std::invalid_argument("part_bounds: 0 parts");
+  const auto cost_of = [&](std::size_t k) { return cost.empty() ? 1.0 : cost.at(k); };
+  double total = 0.0;
+  for (std::size_t k : jobs) total += cost_of(k);
+  std::vector<std::size_t> b(parts + 1, jobs.size());
+  b[0] = 0;
+  double before = 0.0;
+  std::size_t next = 1;  // the next part whose start is still to be found
+  for (std::size_t i = 0; i < jobs.size() && next < parts; ++i) {
+    const std::size_t part =
+        total > 0.0 ? std::min(parts - 1, static_cast<std::size_t>(static_cast<double>(parts) * before / total))
+                    : i * parts / jobs.size();
+    while (next <= part) b[next++] = i;
+    before += cost_of(jobs[i]);
+  }
+  return b;
 }
 
 double JobsTiming::imbalance() const {

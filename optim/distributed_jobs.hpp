@@ -7,19 +7,27 @@
 //      a fixed scrambled order). The assignment depends only on the costs and the number of ranks.
 //   2. Every rank runs its jobs on `threads` threads (optim::parallel_for).
 //   3. Rank 0 receives every result through `deliver(k, result)`: its own as each finishes (called under a
-//      mutex, so one at a time, from its worker threads), then the other ranks' after one gather
-//      (decoded, in job order, from the calling thread). This is the gather point: whatever must see every
-//      finished job on rank 0 (outputs, a journal) hangs on `deliver`. Other ranks deliver nothing.
+//      mutex, so one at a time, from its worker threads), the other ranks' after each gather (decoded, in
+//      job order, from the calling thread). This is the gather point: whatever must see every finished
+//      job on rank 0 (outputs, a journal) hangs on `deliver`. Other ranks deliver nothing. With
+//      `rounds` R > 1 (several ranks only) each rank runs its jobs in R consecutive parts with a gather
+//      after each, so the other ranks' results reach rank 0 while the job goes on (a journal on rank 0 then
+//      holds every part gathered so far when the job is killed), at the cost of R waits for the slowest
+//      rank of each part.
 //   4. The returned JobsTiming says how long each rank computed, how long rank 0 waited in the gather and
 //      how long it took to deliver the others' results: the imbalance and rank-0 I/O that limit scaling.
-//   5. A job that throws does not stop the others; when all are done (and gathered), rank 0 rethrows the
-//      failure of the lowest-numbered failed job (another rank's as std::runtime_error with its message),
-//      and every other rank its own first failure, if any.
+//   5. A job that throws does not stop the others of its part; when the part is done (and gathered), no
+//      later part starts on any rank (rank 0 says so to all after each gather), rank 0 rethrows the failure
+//      of the lowest-numbered failed job it knows of (another rank's as std::runtime_error with its
+//      message), and every other rank its own first failure, if any. With one part (one rank, or R = 1)
+//      every job runs.
 // Each job must compute the same result wherever it runs (its own seed, its own harness): then the results,
 // and everything made from them, are the same for any number of ranks and threads.
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -41,6 +49,13 @@ namespace tmdopt::optim {
 /// (std::invalid_argument otherwise).
 std::vector<unsigned> assign_jobs(const std::vector<double>& cost, unsigned ranks);
 
+/// Where a rank's jobs (`jobs`, in job order) are cut into `parts` consecutive parts of about equal cost:
+/// job i goes to part ⌊parts · (cost of jobs before it) / (cost of all)⌋ (equal costs: ⌊parts · i / n⌋), so
+/// that every rank's part r holds about the same share of its work and the parts end together. Returns
+/// parts + 1 offsets into `jobs` (part r is [b[r], b[r+1])); `cost` is indexed by job (empty: all equal).
+std::vector<std::size_t> part_bounds(const std::vector<std::size_t>& jobs, const std::vector<double>& cost,
+                                     std::size_t parts);
+
 template <class T>
 struct DistributedJobs {
   std::size_t count = 0;
@@ -49,11 +64,13 @@ struct DistributedJobs {
   std::function<std::string(const T&)> encode;    ///< a result as bytes, on the rank that ran it
   std::function<T(const std::string&)> decode;    ///< and back, on rank 0
   std::function<void(std::size_t, T&&)> deliver;  ///< rank 0: job k's result
+  /// Parts each rank's share is run in, a gather after each (point 3); >= 1, used with several ranks.
+  std::size_t rounds = 1;
 };
 
 /// Where the time of run_jobs went (rank 0's view; on other ranks busy_s holds only their own).
 struct JobsTiming {
-  std::vector<double> busy_s;  ///< per rank: from the start of its share to its last job's end
+  std::vector<double> busy_s;  ///< per rank: the time it spent computing its parts (waits left out)
   double gather_s = 0.0;       ///< rank 0: waiting for and receiving the other ranks' results
   double deliver_s = 0.0;      ///< rank 0: decoding and delivering them (outputs written in deliver)
   /// (max busy − mean busy) / max busy: the fraction of the slowest rank's time the others sat idle.
@@ -70,44 +87,55 @@ JobsTiming run_jobs(const parallel::Communicator& comm, unsigned threads, const 
   };
   JobsTiming timing;
   timing.busy_s.assign(comm.size(), 0.0);
-  const auto started = Clock::now();
   const std::size_t n = jobs.count;
   const std::vector<unsigned> owner =
       assign_jobs(jobs.cost.empty() ? std::vector<double>(n, 1.0) : jobs.cost, comm.size());
-  std::vector<std::size_t> mine;
-  for (std::size_t k = 0; k < n; ++k)
-    if (owner[k] == comm.rank()) mine.push_back(k);
   const bool root = comm.is_root();
+  const std::size_t rounds = comm.size() > 1 ? std::max<std::size_t>(jobs.rounds, 1) : 1;
+  // Every rank's jobs in job order and their parts (rank 0 checks what comes back against the others').
+  std::vector<std::vector<std::size_t>> of_rank(comm.size());
+  for (std::size_t k = 0; k < n; ++k) of_rank[owner[k]].push_back(k);
+  std::vector<std::vector<std::size_t>> bounds(comm.size());
+  for (unsigned r = 0; r < comm.size(); ++r)
+    if (root || r == comm.rank()) bounds[r] = part_bounds(of_rank[r], jobs.cost, rounds);
+  const std::vector<std::size_t>& mine = of_rank[comm.rank()];
   std::vector<std::string> encoded(root ? 0 : mine.size());
   std::vector<std::exception_ptr> failed(mine.size());
   std::mutex deliver_mutex;
-  optim::parallel_for(mine.size(), threads, [&](std::size_t i) {
-    try {
-      T result = jobs.run(mine[i]);
-      if (root) {
-        std::lock_guard<std::mutex> lock(deliver_mutex);
-        jobs.deliver(mine[i], std::move(result));
-      } else {
-        encoded[i] = jobs.encode(result);
+  // Rank 0: the lowest-numbered failed job it knows of (its own, or another rank's after a gather).
+  std::size_t fail_k = n;
+  std::exception_ptr fail;
+  for (std::size_t round = 0; round < rounds; ++round) {
+    // This rank's part: its jobs [begin, end) in job order (every rank has the same number of parts).
+    const std::size_t begin = bounds[comm.rank()][round], end = bounds[comm.rank()][round + 1];
+    const auto part_start = Clock::now();
+    optim::parallel_for(end - begin, threads, [&](std::size_t j) {
+      const std::size_t i = begin + j;
+      try {
+        T result = jobs.run(mine[i]);
+        if (root) {
+          std::lock_guard<std::mutex> lock(deliver_mutex);
+          jobs.deliver(mine[i], std::move(result));
+        } else {
+          encoded[i] = jobs.encode(result);
+        }
+      } catch (...) {
+        failed[i] = std::current_exception();
       }
-    } catch (...) {
-      failed[i] = std::current_exception();
-    }
-  });
-  timing.busy_s[comm.rank()] = seconds_since(started);
-  auto first_failure = [&]() -> std::pair<std::size_t, std::exception_ptr> {
-    for (std::size_t i = 0; i < mine.size(); ++i)
-      if (failed[i]) return {mine[i], failed[i]};
-    return {n, nullptr};
-  };
-  auto [fail_k, fail] = first_failure();
-  if (comm.size() > 1) {
-    // One message per rank: for each of its jobs, the job number, whether it failed, and the result's
-    // bytes (or the failure's text).
+    });
+    timing.busy_s[comm.rank()] += seconds_since(part_start);
+    for (std::size_t i = begin; i < end; ++i)
+      if (failed[i] && mine[i] < fail_k) {
+        fail_k = mine[i];
+        fail = failed[i];
+      }
+    if (comm.size() == 1) break;
+    // One message per rank and part: for each of its jobs of the part, the job number, whether it failed,
+    // and the result's bytes (or the failure's text).
     parallel::ByteWriter w;
     w.put(timing.busy_s[comm.rank()]);
     if (!root)
-      for (std::size_t i = 0; i < mine.size(); ++i) {
+      for (std::size_t i = begin; i < end; ++i) {
         w.put<std::uint64_t>(mine[i]);
         w.put<std::uint8_t>(failed[i] ? 1 : 0);
         std::string text;
@@ -119,15 +147,15 @@ JobsTiming run_jobs(const parallel::Communicator& comm, unsigned threads, const 
             text = "unknown exception";
           }
         w.put_string(failed[i] ? text : encoded[i]);
-        encoded[i].clear();
+        std::string().swap(encoded[i]);
       }
     const auto gather_start = Clock::now();
     const std::vector<std::string> parts = comm.gather(w.take());
-    timing.gather_s = seconds_since(gather_start);
-    const auto deliver_start = Clock::now();
+    timing.gather_s += seconds_since(gather_start);
+    std::uint8_t stop = 0;
     if (root) {
-      std::vector<std::string> remote(n);
-      std::vector<char> remote_failed(n, 0), present(n, 0);
+      const auto deliver_start = Clock::now();
+      std::vector<std::pair<std::size_t, std::string>> remote;
       for (std::size_t r = 1; r < parts.size(); ++r) {
         parallel::ByteReader in(parts[r]);
         timing.busy_s[r] = in.get<double>();
@@ -136,30 +164,41 @@ JobsTiming run_jobs(const parallel::Communicator& comm, unsigned threads, const 
           if (k >= n || owner[k] != r)
             throw std::runtime_error("parallel: rank " + std::to_string(r) + " returned job " +
                                      std::to_string(k) + ", which is not its");
-          remote_failed[k] = in.get<std::uint8_t>();
-          remote[k] = in.get_string();
-          present[k] = 1;
-        }
-      }
-      for (std::size_t k = 0; k < n && k < fail_k; ++k) {
-        if (owner[k] == 0) continue;
-        if (!present[k])
-          throw std::runtime_error("parallel: job " + std::to_string(k) + " never came back from rank " +
-                                   std::to_string(owner[k]));
-        if (remote_failed[k]) {
-          fail_k = k;
-          fail = std::make_exception_ptr(std::runtime_error(remote[k]));
-          break;
-        }
-      }
-      if (!fail)
-        for (std::size_t k = 0; k < n; ++k)
-          if (owner[k] != 0) {
-            jobs.deliver(k, jobs.decode(remote[k]));
-            std::string().swap(remote[k]);
+          const bool remote_failed = in.get<std::uint8_t>() != 0;
+          std::string bytes = in.get_string();
+          if (remote_failed) {
+            if (k < fail_k) {
+              fail_k = k;
+              fail = std::make_exception_ptr(std::runtime_error(bytes));
+            }
+          } else {
+            remote.emplace_back(k, std::move(bytes));
           }
-      timing.deliver_s = seconds_since(deliver_start);
+        }
+      }
+      // Every job of the part must have come back (the other ranks' parts are computed like this one's).
+      std::size_t expected = 0;
+      for (std::size_t r = 1; r < comm.size(); ++r) expected += bounds[r][round + 1] - bounds[r][round];
+      if (!fail && remote.size() != expected)
+        throw std::runtime_error("parallel: " + std::to_string(expected) + " jobs of part " +
+                                 std::to_string(round + 1) + " were due from the other ranks, " +
+                                 std::to_string(remote.size()) + " came back");
+      std::sort(remote.begin(), remote.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (!fail)
+        for (auto& [k, bytes] : remote) {
+          jobs.deliver(k, jobs.decode(bytes));
+          std::string().swap(bytes);
+        }
+      timing.deliver_s += seconds_since(deliver_start);
+      stop = fail ? 1 : 0;
     }
+    // Every rank learns whether the next part starts (a failure anywhere stops them all).
+    const std::string verdict = comm.broadcast(std::string(1, static_cast<char>(stop)));
+    if (!verdict.empty() && verdict[0] != 0) break;
+  }
+  if (!root) {  // its own first failure
+    fail = nullptr;
+    for (std::size_t i = 0; i < mine.size() && !fail; ++i) fail = failed[i];
   }
   if (fail) std::rethrow_exception(fail);
   return timing;

@@ -54,6 +54,22 @@ std::string config_hash(const nlohmann::json& config) {
   return buf;
 }
 
+namespace {
+/// A write_*_atomic temp file (json_io.cpp: ".NAME.tmp-" and mkstemp's 6 characters).
+bool is_atomic_temp_name(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp-");
+  return name.size() > 1 && name[0] == '.' && at != std::string::npos && at > 1 && name.size() == at + 11;
+}
+}  // namespace
+
+void remove_stale_temp_files(const std::string& dir) {
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+       !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && is_atomic_temp_name(it->path().filename().string()))
+      fs::remove(it->path(), ec);
+}
+
 OutputDir OutputDir::claim(const std::string& dir, const std::string& command, const nlohmann::json& config,
                            bool overwrite) {
   ensure_writable_directory(dir);
@@ -76,6 +92,7 @@ OutputDir OutputDir::claim(const std::string& dir, const std::string& command, c
   }
   const std::string pid = std::to_string(::getpid()) + "\n";
   if (::ftruncate(fd, 0) == 0) (void)!::write(fd, pid.data(), pid.size());
+  remove_stale_temp_files(dir);
 
   const std::string hash = config_hash(config);
   const fs::path manifest_path = fs::path(dir) / kManifestName;

@@ -8,6 +8,8 @@
 // command) into a used folder is refused unless `overwrite`, so that summary.json never silently mixes
 // with runs/ of another budget; the same configuration may rerun there (a killed run's folder is reused).
 // A folder without a manifest that holds files (from before manifests) is taken over, and says so.
+// With the lock held, claim() removes the temp files a killed writer left (write_*_atomic's
+// ".NAME.tmp-XXXXXX", optim/json_io.hpp): no run writes there but the one holding the lock.
 // Issue 12 (journals, resume) builds on this: the manifest is where a run's identity lives.
 
 #include <cstdint>
@@ -22,6 +24,10 @@ std::string utc_now();
 
 /// 64-bit FNV-1a of the canonical (sorted-key, compact) dump of `config`, as 16 hex digits.
 std::string config_hash(const nlohmann::json& config);
+
+/// Removes every write_*_atomic temp file (".NAME.tmp-" + 6 characters) under `dir`, recursively; other
+/// files are left alone. Call only with the folder's lock held.
+void remove_stale_temp_files(const std::string& dir);
 
 class OutputDir {
  public:

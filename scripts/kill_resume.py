@@ -8,9 +8,14 @@ random.Random(seed)), and continued with `--resume` until it exits 0. Each resum
 same files as the uninterrupted one, equal after dropping timing and provenance (the comparison of
 tests/mpi/check_ranks.py: JSON without provenance and wall times, Markdown without the wall column).
 
+With --launcher (e.g. "mpirun --oversubscribe -np 2"; suites only) the killed run and its resumes run under
+it, the whole job killed at once (every process of its session, as when a node loses power), and the
+reference stays one process: the check is that a job killed under mpirun resumes to one process's outputs.
+
 Usage:
   scripts/kill_resume.py --tmdopt build/bin/tmdopt study [--kills 10] [--seed 1]   # tmdopt study --quick
   scripts/kill_resume.py --tmdopt build/bin/tmdopt suite CAMPAIGN.json [--kills 10]   (its "out" replaced)
+  scripts/kill_resume.py --tmdopt build/bin/tmdopt suite CAMPAIGN.json --launcher "mpirun -np 2"
 Prints one line per kill (delay, whether the journal held work, the resume's wall time) and exits 1 on any
 difference.
 """
@@ -43,10 +48,13 @@ def command(args, here):
     return [tmdopt, "suite", "campaign.json", "--no-plots"]
 
 
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
 def run(cmd, here, log):
     t0 = time.monotonic()
     with open(log, "w") as f:
-        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=here)
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=here, env=ENV)
     return rc, time.monotonic() - t0
 
 
@@ -58,7 +66,12 @@ def main():
     ap.add_argument("--kills", type=int, default=10)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--work", help="folder for the runs (default: a new temporary folder)")
+    ap.add_argument("--launcher", default="", help='e.g. "mpirun --oversubscribe -np 2": the killed runs and '
+                    "their resumes run under it (the reference does not)")
     args = ap.parse_args()
+    launcher = args.launcher.split()
+    if launcher and args.kind != "suite":
+        ap.error("--launcher: only a suite resumes under mpirun (a study keeps no journal there)")
     if args.kind == "suite" and not args.campaign:
         ap.error("suite needs a CAMPAIGN")
     work = args.work or tempfile.mkdtemp(prefix="tmdopt-kill-")
@@ -78,18 +91,19 @@ def main():
         out = os.path.join(here, "out")
         delay = rng.uniform(0.05, 0.95) * full_s
         with open(os.path.join(work, f"kill{i}.log"), "w") as f:
-            p = subprocess.Popen(command(args, here), stdout=f, stderr=subprocess.STDOUT, cwd=here)
+            p = subprocess.Popen(launcher + command(args, here), stdout=f, stderr=subprocess.STDOUT, cwd=here,
+                                 env=ENV, start_new_session=True)
             try:
                 p.wait(timeout=delay)
+                killed = False
             except subprocess.TimeoutExpired:
-                p.send_signal(signal.SIGKILL)
-                p.wait()
-        killed = p.returncode == -signal.SIGKILL
+                check_ranks.kill_session(p)
+                killed = True
         journal = os.path.exists(os.path.join(out, "journal.sqlite"))
         resumes, rc, resume_s = 0, 1, 0.0
         while rc != 0 and resumes < 3:
             resumes += 1
-            rc, resume_s = run(command(args, here) + ["--resume"], here,
+            rc, resume_s = run(launcher + command(args, here) + ["--resume"], here,
                                os.path.join(work, f"kill{i}.resume.log"))
         problems, compared = check_ranks.compare(reference, out, f"kill {i}")
         if rc != 0:

@@ -62,7 +62,7 @@ set_tests_properties(results_readme_numbers_catches_a_wrong_number PROPERTIES
 # MPI (issue 12): the same outputs from one process and from mpirun -np 2 and 3 (tests/mpi/check_ranks.py:
 # a batch optimiser on an analytic problem and on the miniature vbtmd case, a small campaign, the tiny
 # study), and ranks > 0 write nothing. Without the MPI component each test says so and is skipped.
-foreach(kind optimize optimize_vbtmd suite study)
+foreach(kind optimize optimize_vbtmd suite suite_resume study)
   if(TMDOPT_WITH_MPI)
     add_test(NAME mpi_ranks_${kind}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_ranks.py ${kind}

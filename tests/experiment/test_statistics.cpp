@@ -85,7 +85,9 @@ TEST(Statistics, EcdfCountsFunctionTargetRunTriples) {
   // f1 is separable: the group curve equals the all-functions curve; other groups have no runs
   int groups = 0;
   for (const auto& c : s.ecdf) {
-    if (c.group == bbob_group_key(0)) EXPECT_EQ(c.fraction, all->fraction);
+    if (c.group == bbob_group_key(0)) {
+      EXPECT_EQ(c.fraction, all->fraction);
+    }
     ++groups;
   }
   EXPECT_EQ(groups, 2);

@@ -180,7 +180,8 @@ TEST(Journal, CheapEvaluationsAreNotJournaledWhenOnlyCostlyOnesAreAskedFor) {
   EXPECT_EQ(journaled_after(dir, Journal::Evaluations::kAll, 1e-6, 4), 5u);              // the study's rule
 }
 
-// Under mpirun no journal is kept: --resume there is refused with advice that works, on one process not.
+// Under mpirun a study keeps no journal: --resume there is refused with advice that works, on one process
+// not. (A suite keeps its journal under mpirun: tests/mpi/check_ranks.py suite_resume.)
 TEST(Journal, ResumeUnderSeveralRanksIsRefusedNamingWhatToDo) {
   EXPECT_NO_THROW(check_resume_ranks("suite", true, 1));
   EXPECT_NO_THROW(check_resume_ranks("study", false, 3));

@@ -9,7 +9,12 @@ else byte for byte. The same files must exist. It also checks that ranks > 0 wri
 are launched MPMD-style, rank 0 in one working directory and ranks 1..N-1 in another with the same relative
 output path, which must stay empty; and that only rank 0 prints (optimize's summary appears once).
 
-Usage: check_ranks.py optimize|optimize_vbtmd|suite|study --tmdopt BIN --mpiexec MPIEXEC --ranks 2 3
+suite_resume: a suite under mpirun -np 2 killed (SIGKILL to the whole job) once its journal holds a third of
+the runs, resumed with --resume under mpirun -np 2, killed again at two thirds and resumed under -np 3,
+killed at five sixths and resumed as one process: the outputs equal the uninterrupted one-process run's, and
+each resume restored runs.
+
+Usage: check_ranks.py optimize|optimize_vbtmd|suite|study|suite_resume --tmdopt BIN --mpiexec MPIEXEC --ranks 2 3
        check_ranks.py --compare DIR_ONE DIR_OTHER   (only the comparison)
        check_ranks.py --not-built   (prints why the test is skipped, exits 77: CTest's SKIP_RETURN_CODE)
 """
@@ -18,9 +23,12 @@ import json
 import os
 import re
 import shutil
+import signal
+import sqlite3
 import subprocess
 import sys
 import tempfile
+import time
 
 SKIP = 77
 VOLATILE = {"provenance", "wall_time_s", "elapsed_s", "timing_s", "started_at", "finished_at"}
@@ -106,6 +114,15 @@ def setup(kind, work):
         return ["optimize", "--problem", f"vbtmd:case={mini_case(work)},tmds=1", "--optimizer",
                 "random:batch_size=5", "--budget", "12", "--seed", "1", "--threads", "1", "--out",
                 "OUT/result.json"]
+    if kind == "suite_resume":  # enough runs (1 440, a few seconds) to be killed in the middle
+        campaign = {"name": "mpi_resume", "optimizers": ["random:batch_size=4", "nlopt_bobyqa", "pagmo_pso_gen",
+                                                           "ps"],
+                    "suite": {"name": "bbob", "functions": "1-24", "dimensions": [2, 3, 5], "instances": "1-5"},
+                    "budget": {"evaluations_per_dim": 100}, "export": ["coco"], "out": "OUT", "threads": 1}
+        path = os.path.join(work, "campaign.json")
+        with open(path, "w") as f:
+            json.dump(campaign, f)
+        return ["suite", path, "--threads", "1", "--no-plots"]
     if kind == "suite":
         campaign = {"name": "mpi_check", "optimizers": ["random:batch_size=4", "nlopt_bobyqa", "pagmo_pso_gen"],
                     "problems": ["sphere:dim=2,instance=1", "branin:instance=1"], "repeats": 2,
@@ -155,6 +172,103 @@ def run(cmd, cwd):
     return p
 
 
+def journaled_runs(folder):
+    """Finished runs in the folder's journal (0 while there is none yet)."""
+    db = os.path.join(folder, "journal.sqlite")
+    if not os.path.exists(db):
+        return 0
+    try:
+        with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=1) as c:
+            return c.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
+    except sqlite3.Error:
+        return 0
+
+
+def session_members(sid):
+    """Live processes (not zombies) of session `sid`."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if fields[0] != "Z" and int(fields[3]) == sid:  # state, ppid, pgrp, session
+            found.append(int(entry))
+    return found
+
+
+def kill_session(p):
+    """SIGKILL to every live process of p's session (p was started in a session of its own): the whole
+    job at once, whatever process group the launcher gave its ranks, as when a node loses power."""
+    for _ in range(500):
+        members = session_members(p.pid)
+        if not members:
+            break
+        for pid in members:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        p.poll()
+        time.sleep(0.01)
+    p.wait()
+
+
+def killed_when(cmd, cwd, folder, runs):
+    """Starts `cmd` in its own session and SIGKILLs the whole session once the journal in `folder` holds
+    `runs` finished runs. Returns False when the command ended first."""
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                         start_new_session=True)
+    while p.poll() is None:
+        if journaled_runs(folder) >= runs:
+            kill_session(p)
+            return True
+        time.sleep(0.02)
+    return False
+
+
+def suite_resume(a, args, work):
+    """The suite killed and resumed under 2 ranks, 3 ranks and one process (module comment)."""
+    one = os.path.join(work, "np1")
+    os.makedirs(os.path.join(one, "OUT"))
+    run([a.tmdopt] + args, one)
+    with open(os.path.join(one, "OUT", "summary.json")) as f:
+        total = len(json.load(f)["runs"])
+    folder = os.path.join(work, "killed")
+    os.makedirs(os.path.join(folder, "OUT"))
+    out = os.path.join(folder, "OUT")
+    problems = []
+    mpi = lambda n: [a.mpiexec, "--oversubscribe", "-np", str(n), a.tmdopt]
+    if not killed_when(mpi(2) + args, folder, out, total // 3):
+        return [f"the first run under -np 2 ended before its journal held {total // 3} of {total} runs"]
+    before = journaled_runs(out)
+    steps = [(mpi(2), 2 * total // 3, "-np 2"), (mpi(3), 5 * total // 6, "-np 3"), ([a.tmdopt], None, "one process")]
+    for launch, kill_at, label in steps:
+        cmd = launch + args + ["--resume"]
+        if kill_at is not None and kill_at < total and killed_when(cmd, folder, out, kill_at):
+            now = journaled_runs(out)
+            print(f"resumed under {label} from {before} journaled runs, killed again at {now}")
+            if now <= before:
+                problems.append(f"{label}: the journal did not grow ({before} -> {now})")
+            before = now
+            continue
+        p = run(cmd, folder)
+        m = re.search(r"resuming from .*?: (\d+) finished runs to restore", p.stderr)
+        restored = int(m.group(1)) if m else 0
+        print(f"resumed under {label}: {restored} of {total} runs restored, the rest computed")
+        if not 0 < restored < total:
+            problems.append(f"{label}: {restored} runs restored of {total}")
+        break
+    found, compared = compare(os.path.join(one, "OUT"), out, "killed and resumed")
+    print(f"{compared} files compared with the uninterrupted one-process run's")
+    return problems + found
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("kind", nargs="?")
@@ -177,6 +291,11 @@ def main():
     work = tempfile.mkdtemp(prefix=f"tmdopt_mpi_{a.kind}_")
     try:
         args = setup(a.kind, work)
+        if a.kind == "suite_resume":
+            problems = suite_resume(a, args, work)
+            print("\n".join(problems) if problems else "suite_resume: killed under mpirun, resumed under 2 and 3 "
+                  "ranks and one process: the uninterrupted outputs")
+            return 1 if problems else 0
         problems = []
         # One process, no launcher: the reference.
         one = os.path.join(work, "np1")

@@ -1,13 +1,19 @@
-// optim/distributed_jobs.hpp on one process (the multi-rank path runs under mpirun in tests/mpi): Graham's
-// LPT assignment against hand-worked schedules, every job delivered exactly once, failures rethrown after
-// every other job ran; and the byte codecs (optim/result_codec.hpp, experiment/run_codec.hpp) round trips,
-// inf and NaN included, with a truncated message refused.
+// optim/distributed_jobs.hpp on one process (the multi-rank path runs under mpirun in tests/mpi, and here
+// on two ranks as two threads): Graham's LPT assignment against hand-worked schedules, every job delivered
+// exactly once, failures rethrown after every other job ran, parts (rounds) that bring rank 1's results to
+// rank 0 part by part and stop every rank after a failed part; and the byte codecs (optim/result_codec.hpp,
+// experiment/run_codec.hpp) round trips, inf and NaN included, with a truncated message refused.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <barrier>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <mutex>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "experiment/run_codec.hpp"
 #include "optim/distributed_jobs.hpp"
@@ -64,6 +70,19 @@ TEST(AssignJobs, RefusesBadCosts) {
   EXPECT_THROW(assign_jobs({1}, 0), std::invalid_argument);
 }
 
+TEST(PartBounds, PartsOfAboutEqualCost) {
+  // Equal costs: n/parts jobs a part.
+  EXPECT_EQ(part_bounds({3, 5, 8, 9}, {}, 2), (std::vector<std::size_t>{0, 2, 4}));
+  // Costs 10, 1, 1, 8 (jobs 0..3): the first job alone is half the work, the other three the rest.
+  EXPECT_EQ(part_bounds({0, 1, 2, 3}, {10, 1, 1, 8}, 2), (std::vector<std::size_t>{0, 1, 4}));
+  // More parts than jobs: empty parts at the end, every rank still has `parts` of them.
+  EXPECT_EQ(part_bounds({7}, {}, 3), (std::vector<std::size_t>{0, 1, 1, 1}));
+  EXPECT_EQ(part_bounds({}, {}, 2), (std::vector<std::size_t>{0, 0, 0}));
+  // Zero costs fall back to counts.
+  EXPECT_EQ(part_bounds({0, 1, 2, 3}, {0, 0, 0, 0}, 2), (std::vector<std::size_t>{0, 2, 4}));
+  EXPECT_THROW(part_bounds({0}, {}, 0), std::invalid_argument);
+}
+
 TEST(RunJobs, DeliversEveryJobOnceOnOneProcess) {
   for (unsigned threads : {1u, 3u}) {
     DistributedJobs<int> jobs;
@@ -108,6 +127,143 @@ TEST(RunJobs, AFailedJobIsRethrownAfterTheOthersRan) {
     EXPECT_STREQ(e.what(), "job 3 failed");  // the lowest-numbered failure
   }
   EXPECT_EQ(delivered, 8);
+}
+
+// Two ranks as two threads of this process: the collectives meet at a barrier (the contract of
+// parallel/communicator.hpp: every rank calls them in the same order).
+class ThreadRanks {
+ public:
+  class Rank final : public parallel::Communicator {
+   public:
+    Rank(ThreadRanks& all, unsigned rank) : all_(all), rank_(rank) {}
+    unsigned rank() const override { return rank_; }
+    unsigned size() const override { return 2; }
+    std::vector<std::string> gather(const std::string& mine) const override {
+      all_.slot_[rank_] = mine;
+      all_.barrier_.arrive_and_wait();
+      std::vector<std::string> out;
+      if (rank_ == 0) out = all_.slot_;
+      all_.barrier_.arrive_and_wait();
+      return out;
+    }
+    std::vector<std::string> all_gather(const std::string& mine) const override {
+      all_.slot_[rank_] = mine;
+      all_.barrier_.arrive_and_wait();
+      std::vector<std::string> out = all_.slot_;
+      all_.barrier_.arrive_and_wait();
+      return out;
+    }
+    std::string broadcast(const std::string& from_root) const override {
+      if (rank_ == 0) all_.slot_[0] = from_root;
+      all_.barrier_.arrive_and_wait();
+      std::string out = all_.slot_[0];
+      all_.barrier_.arrive_and_wait();
+      return out;
+    }
+    [[noreturn]] void abort(int) const override { std::abort(); }
+
+   private:
+    ThreadRanks& all_;
+    unsigned rank_;
+  };
+  Rank& operator[](unsigned r) { return ranks_[r]; }
+
+ private:
+  std::vector<std::string> slot_ = std::vector<std::string>(2);
+  std::barrier<> barrier_{2};
+  Rank ranks_[2] = {Rank(*this, 0), Rank(*this, 1)};
+};
+
+// With parts (rounds), rank 1's results of part r reach rank 0 before rank 0 starts part r + 1: a
+// journal there holds them while the job goes on. Every job is delivered once, in any case.
+TEST(RunJobs, PartsBringTheOtherRanksResultsToRankZeroAsTheJobGoesOn) {
+  ThreadRanks ranks;
+  std::mutex m;
+  std::vector<std::pair<char, std::size_t>> events;  // ('r', job) started on rank 0, ('d', job) delivered
+  std::vector<unsigned> owner;
+  DistributedJobs<int> jobs;
+  jobs.count = 24;
+  jobs.rounds = 4;
+  jobs.run = [&](std::size_t k) {
+    if (owner[k] == 0) {
+      std::lock_guard<std::mutex> lock(m);
+      events.emplace_back('r', k);
+    }
+    return static_cast<int>(k) + 100;
+  };
+  jobs.encode = [](const int& v) { return std::to_string(v); };
+  jobs.decode = [](const std::string& b) { return std::stoi(b); };
+  std::vector<int> got(jobs.count, -1);
+  jobs.deliver = [&](std::size_t k, int&& v) {
+    std::lock_guard<std::mutex> lock(m);
+    got[k] = v;
+    events.emplace_back('d', k);
+  };
+  owner = assign_jobs(std::vector<double>(jobs.count, 1.0), 2);
+  std::vector<std::size_t> theirs;
+  for (std::size_t k = 0; k < jobs.count; ++k)
+    if (owner[k] == 1) theirs.push_back(k);
+  std::thread other([&] { run_jobs(ranks[1], 1, jobs); });
+  run_jobs(ranks[0], 1, jobs);
+  other.join();
+  for (std::size_t k = 0; k < jobs.count; ++k) EXPECT_EQ(got[k], static_cast<int>(k) + 100) << k;
+  // Rank 1's part r is its jobs [r n/4, (r+1) n/4) in job order; all of them are delivered before rank 0
+  // starts a job of its part r + 1, i.e. before its ((r+1) n0/4 + 1)-th started job.
+  const std::size_t n0 = jobs.count - theirs.size();
+  for (std::size_t r = 0; r + 1 < 4; ++r) {
+    const std::size_t starts_before = n0 * (r + 1) / 4;
+    std::size_t started = 0;
+    std::set<std::size_t> delivered;
+    for (const auto& [what, k] : events) {
+      if (what == 'r' && ++started > starts_before) break;
+      if (what == 'd') delivered.insert(k);
+    }
+    for (std::size_t i = theirs.size() * r / 4; i < theirs.size() * (r + 1) / 4; ++i)
+      EXPECT_EQ(delivered.count(theirs[i]), 1u) << "rank 1's job " << theirs[i] << " of part " << r;
+    // …and not later parts' (the parts are real: nothing of part r + 1 arrived yet)
+    for (std::size_t i = theirs.size() * (r + 1) / 4; i < theirs.size(); ++i)
+      EXPECT_EQ(delivered.count(theirs[i]), 0u) << "rank 1's job " << theirs[i] << " early";
+  }
+}
+
+// A failure on rank 1 in part 0 stops both ranks after that part; rank 0 rethrows it by its message.
+TEST(RunJobs, AFailureInAPartStopsTheLaterPartsOnEveryRank) {
+  ThreadRanks ranks;
+  const std::vector<unsigned> owner = assign_jobs(std::vector<double>(20, 1.0), 2);
+  std::size_t first_of_rank1 = 20;
+  for (std::size_t k = 0; k < 20 && first_of_rank1 == 20; ++k)
+    if (owner[k] == 1) first_of_rank1 = k;
+  std::atomic<int> ran{0};
+  DistributedJobs<int> jobs;
+  jobs.count = 20;
+  jobs.rounds = 5;  // 2 jobs per rank and part
+  jobs.run = [&](std::size_t k) -> int {
+    ++ran;
+    if (k == first_of_rank1) throw std::runtime_error("job " + std::to_string(k) + " failed");
+    return 1;
+  };
+  jobs.encode = [](const int&) { return std::string("1"); };
+  jobs.decode = [](const std::string&) { return 1; };
+  int delivered = 0;
+  jobs.deliver = [&](std::size_t, int&&) { ++delivered; };
+  std::string rank1_error;
+  std::thread other([&] {
+    try {
+      run_jobs(ranks[1], 1, jobs);
+    } catch (const std::exception& e) {
+      rank1_error = e.what();
+    }
+  });
+  try {
+    run_jobs(ranks[0], 1, jobs);
+    ADD_FAILURE() << "no exception on rank 0";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "job " + std::to_string(first_of_rank1) + " failed");
+  }
+  other.join();
+  EXPECT_EQ(rank1_error, "job " + std::to_string(first_of_rank1) + " failed");
+  EXPECT_EQ(ran.load(), 4);  // part 0 only: 2 jobs on each rank
+  EXPECT_EQ(delivered, 2);   // rank 0's own two (a failed part's remote results are not delivered)
 }
 
 Result sample_result() {

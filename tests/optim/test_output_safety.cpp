@@ -97,6 +97,23 @@ TEST(OutputDir, OneRunAtATimeAndOneConfigurationPerFolder) {
   EXPECT_EQ(nlohmann::json::parse(read(dir / "manifest.json"))["config_hash"], config_hash(b));
 }
 
+// A writer killed between its temp file and the rename leaves ".NAME.tmp-XXXXXX" behind (json_io.cpp);
+// claiming the folder removes those, at any depth, and nothing else.
+TEST(OutputDir, ClaimRemovesTheTempFilesOfAKilledWriter) {
+  const fs::path dir = scratch() / "stale_temps";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "runs" / "deep");
+  const std::vector<fs::path> stale = {dir / ".summary.json.tmp-Ab3dE9", dir / "runs" / ".r1.json.tmp-kKu73C",
+                                       dir / "runs" / "deep" / ".x.csv.tmp-000000"};
+  const std::vector<fs::path> kept = {dir / "runs" / "r1.json", dir / ".hidden", dir / ".a.tmp-short",
+                                      dir / "runs" / "x.json.tmp-Ab3dE9", dir / ".b.tmp-Ab3dE9x"};
+  for (const auto& p : stale) std::ofstream(p) << "{";
+  for (const auto& p : kept) std::ofstream(p) << "{}";
+  { OutputDir d = OutputDir::claim(dir.string(), "suite", {{"k", 1}}, false); }
+  for (const auto& p : stale) EXPECT_FALSE(fs::exists(p)) << p;
+  for (const auto& p : kept) EXPECT_TRUE(fs::exists(p)) << p;
+}
+
 TEST(OutputDir, TheHashIsFnv1aOfTheCanonicalDump) {
   // FNV-1a 64 of the 7 bytes {"a":1}, computed independently (Python, the published algorithm).
   EXPECT_EQ(config_hash({{"a", 1}}), "9c3e82dd6fcae8b1");
