@@ -2,7 +2,8 @@
 // ζ 0.0134, the paper's DH-based design for n = 3 — given to `tmdopt simulate --tmd` (as mu and as mu_each),
 // to a case file's tmds.design (as mu_total and as mu_each), to `tmdopt optimize --budget 1 --start` (the
 // distributed layout, and the independent one with every TMD at μ/n) and to the study's Table 3
-// (comparison.designs) gives the same D_z to round-off, for n = 1 and n = 3; vbtmd_dh's μ is the total too.
+// (comparison.designs) gives the same D_z to round-off, for n = 1 and n = 3; vbtmd_dh's μ and Fig 16's
+// surface μ are the total too.
 // Every path runs the built binary, on a miniature of the reference case (2 trucks, 10 modes, Δt = 10 ms, the
 // fast solver) so that the whole check takes seconds. A run with each TMD at μ 0.03 (three times the mass:
 // the old reading of `--tmd n=3,mu=0.03`) must differ, so the test can tell the two readings apart.
@@ -171,6 +172,17 @@ void check_one_design(int n) {
       EXPECT_DOUBLE_EQ(g["mu_total"].get<double>(), kMuTotal);
       EXPECT_DOUBLE_EQ(g["mu_each"].get<double>(), kMuTotal / n);
     }
+  // 4b. Fig 16's surface at μ total: its corner (α, ζ) = the box's lower corner is simulate's design of that
+  // total with those ratios (the surface's μ is the total too; its mu_each is μ/n).
+  const Json fig16 = OneDesign::read_json(study_dir / "fig16_surfaces.json")["surfaces"].at(0);
+  EXPECT_DOUBLE_EQ(fig16["mu_total"].get<double>(), kMuTotal);
+  EXPECT_DOUBLE_EQ(fig16["mu_each"].get<double>(), kMuTotal / n);
+  const double a0 = fig16["alpha"][0].get<double>(), z0 = fig16["zeta"][0].get<double>();
+  const double d_surface_sim = OneDesign::simulate_mm(
+      "surface" + sn,
+      {"--case", bare, "--tmd",
+       "n=" + sn + ",mu=0.03,alpha=" + OneDesign::number(a0) + ",zeta=" + OneDesign::number(z0)});
+  EXPECT_NEAR(fig16["peak_displacement_mm"][0][0].get<double>(), d_surface_sim, 1e-9 * d_surface_sim);
   // One design, one D_z: the fast solver's arithmetic is the same on every path, so to round-off.
   const double tol = 1e-9 * d_tmd;
   EXPECT_GT(d_tmd, 0.0);
