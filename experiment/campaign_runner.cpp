@@ -116,21 +116,68 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
   // With a journal (rank 0): each run's log, held from its run to its delivery (runs computed on rank 0;
   // another rank's runs are journaled when they reach rank 0, without their evaluations).
   std::vector<std::unique_ptr<journal::RunLog>> run_logs(jobs.size());
-  std::vector<std::string> encoded_results(jobs.size());
   const auto run_key = [&](std::size_t k) {
     const Job& job = jobs[k];
     return std::to_string(k) + "|" + prepared[job.problem].meta.spec + "|" +
            campaign.optimizers[job.optimizer] + "|seed " + std::to_string(job.seed);
   };
-  // The journal (journal/journal.hpp): a finished run is restored from its recorded result, not run; rank 0
-  // reads which are, and every rank learns it (the runs left are what run_jobs spreads).
-  std::vector<std::optional<std::string>> restored(jobs.size());
+  // Rank 0, one finished run at a time (those the journal restores first, then its own as they end and
+  // the other ranks' after each gather): the run's file (not for a run restored from the journal: its
+  // file is there), its journal entry, its line or the progress display, and its slot in the report.
+  const auto deliver = [&](std::size_t k, FinishedRun&& done, bool from_journal) {
+    const PreparedProblem& p = prepared[jobs[k].problem];
+    const optim::RunSummary& s = done.summary;
+    if (campaign.run_files && !done.record.is_null())
+      optim::write_json_atomic((out / s.file).string(), done.record);
+    if (journal && !from_journal) {
+      // Journaled as delivered, its file's content aside (the file is on disk; decode_run restores the
+      // rest): through its log when rank 0 ran it, else (another rank's run) without its evaluations.
+      done.record = nullptr;
+      const std::string payload = encode_run(done);
+      if (run_logs[k]) {
+        journal->finish_run(*run_logs[k], payload, /*keep_evaluations=*/false);
+        run_logs[k].reset();
+      } else {
+        journal->record_finished(run_key(k), payload);
+      }
+    }
+    if (run_lines) {
+      std::lock_guard<std::mutex> lock(log_mutex);
+      ++finished;
+      log << "[" << finished << "/" << jobs.size() << "] " << s.problem << " | " << s.optimizer << " | seed "
+          << s.seed << ": best f " << optim::format_number(s.best_f) << ", " << s.evaluations
+          << " evaluations (" << s.failed_evaluations << " failed), " << s.termination
+          << (!p.campaign_target        ? std::string()
+              : s.evaluations_to_target ? ", target at " + std::to_string(*s.evaluations_to_target)
+                                        : std::string(", target not reached"))
+          << "\n"
+          << std::flush;
+    } else {
+      progress.add(1, std::numeric_limits<double>::quiet_NaN(), s.failed_evaluations);
+    }
+    report.runs[k] = std::move(done.summary);
+    report.histories[k] = std::move(done.history);
+  };
+  // The journal (journal/journal.hpp): a finished run is restored from its recorded result, not run, and
+  // delivered now; rank 0 reads which are, and every rank learns it (the runs left are what run_jobs
+  // spreads). What is restored is what the campaign keeps of a run (its summary and history; its file is
+  // on disk), exactly as it was delivered the first time — not the whole Result, whose trace would make a
+  // bbob campaign's journal gigabytes.
   std::string finished_flags(jobs.size(), '\0');
   if (journal)
     for (std::size_t k = 0; k < jobs.size(); ++k) {
-      restored[k] = journal->finished(run_key(k));
-      if (restored[k] && campaign.run_files && !fs::exists(out / jobs[k].file)) restored[k].reset();  // gone
-      finished_flags[k] = restored[k] ? 1 : 0;
+      const std::optional<std::string> recorded = journal->finished(run_key(k));
+      if (!recorded || (campaign.run_files && !fs::exists(out / jobs[k].file)))
+        continue;  // none, or file gone
+      FinishedRun done;
+      try {
+        done = decode_run(*recorded);
+      } catch (const std::exception& e) {
+        throw journal::JournalError("journal: run '" + run_key(k) + "': unreadable record (" + e.what() +
+                                    "); start again with --overwrite");
+      }
+      deliver(k, std::move(done), /*from_journal=*/true);
+      finished_flags[k] = 1;
     }
   if (ranks.size() > 1) finished_flags = ranks.broadcast(finished_flags);
   if (finished_flags.size() != jobs.size())
@@ -217,11 +264,7 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     h.budget = req.max_evaluations;
     record_trace(h, r.trace);
 
-    if (run_log) {  // journaled once its run file is written (deliver, below): the run as delivered, its
-                    // file's content aside (FinishedRun without its record; decode_run above restores it)
-      run_logs[k] = std::move(run_log);
-      encoded_results[k] = encode_run(done);
-    }
+    if (run_log) run_logs[k] = std::move(run_log);  // finished in deliver, once its run file is written
     if (campaign.run_files) {
       outcome.record["campaign"] = campaign.name;
       outcome.record["suite"] = p.meta.suite;
@@ -233,54 +276,6 @@ CampaignReport run_campaign(const Campaign& campaign, const optim::Registry<opti
     }
     return done;
   };
-  // Rank 0, one finished run at a time (its own as they end, the other ranks' after the gather): the
-  // run's file (not for a run restored from the journal: its file is there), its journal entry, its line
-  // or the progress display, and its slot in the report.
-  const auto deliver = [&](std::size_t k, FinishedRun&& done, bool from_journal) {
-    const PreparedProblem& p = prepared[jobs[k].problem];
-    const optim::RunSummary& s = done.summary;
-    if (campaign.run_files && !done.record.is_null())
-      optim::write_json_atomic((out / s.file).string(), done.record);
-    if (run_logs[k]) {
-      journal->finish_run(*run_logs[k], encoded_results[k], /*keep_evaluations=*/false);
-      run_logs[k].reset();
-      encoded_results[k].clear();
-    } else if (journal && !from_journal) {  // another rank's run: journaled as delivered, its file aside
-      done.record = nullptr;
-      journal->record_finished(run_key(k), encode_run(done));
-    }
-    if (run_lines) {
-      std::lock_guard<std::mutex> lock(log_mutex);
-      ++finished;
-      log << "[" << finished << "/" << jobs.size() << "] " << s.problem << " | " << s.optimizer << " | seed "
-          << s.seed << ": best f " << optim::format_number(s.best_f) << ", " << s.evaluations
-          << " evaluations (" << s.failed_evaluations << " failed), " << s.termination
-          << (!p.campaign_target        ? std::string()
-              : s.evaluations_to_target ? ", target at " + std::to_string(*s.evaluations_to_target)
-                                        : std::string(", target not reached"))
-          << "\n"
-          << std::flush;
-    } else {
-      progress.add(1, std::numeric_limits<double>::quiet_NaN(), s.failed_evaluations);
-    }
-    report.runs[k] = std::move(done.summary);
-    report.histories[k] = std::move(done.history);
-  };
-  // Restored runs first: what the campaign keeps of a run (its summary and history; its file is on disk),
-  // exactly as it was delivered the first time — not the whole Result, whose trace would make a bbob
-  // campaign's journal gigabytes.
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    if (!restored[k]) continue;
-    FinishedRun done;
-    try {
-      done = decode_run(*restored[k]);
-    } catch (const std::exception& e) {
-      throw journal::JournalError("journal: run '" + run_key(k) + "': unreadable record (" + e.what() +
-                                  "); start again with --overwrite");
-    }
-    restored[k].reset();
-    deliver(k, std::move(done), /*from_journal=*/true);
-  }
   work.deliver = [&](std::size_t t, FinishedRun&& done) { deliver(todo[t], std::move(done), false); };
   const optim::JobsTiming timing = optim::run_jobs(ranks, threads, work);
   if (!ranks.is_root()) return CampaignReport{};

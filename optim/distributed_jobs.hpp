@@ -102,7 +102,8 @@ JobsTiming run_jobs(const parallel::Communicator& comm, unsigned threads, const 
   std::vector<std::string> encoded(root ? 0 : mine.size());
   std::vector<std::exception_ptr> failed(mine.size());
   std::mutex deliver_mutex;
-  // Rank 0: the lowest-numbered failed job it knows of (its own, or another rank's after a gather).
+  // The lowest-numbered failed job this rank knows of: its own (its jobs run in job order, so on other
+  // ranks its first failure), and on rank 0 the other ranks' too, after each gather.
   std::size_t fail_k = n;
   std::exception_ptr fail;
   for (std::size_t round = 0; round < rounds; ++round) {
@@ -193,12 +194,9 @@ JobsTiming run_jobs(const parallel::Communicator& comm, unsigned threads, const 
       stop = fail ? 1 : 0;
     }
     // Every rank learns whether the next part starts (a failure anywhere stops them all).
+    if (round + 1 == rounds) break;
     const std::string verdict = comm.broadcast(std::string(1, static_cast<char>(stop)));
     if (!verdict.empty() && verdict[0] != 0) break;
-  }
-  if (!root) {  // its own first failure
-    fail = nullptr;
-    for (std::size_t i = 0; i < mine.size() && !fail; ++i) fail = failed[i];
   }
   if (fail) std::rethrow_exception(fail);
   return timing;

@@ -48,13 +48,10 @@ def command(args, here):
     return [tmdopt, "suite", "campaign.json", "--no-plots"]
 
 
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-
-
 def run(cmd, here, log):
     t0 = time.monotonic()
     with open(log, "w") as f:
-        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=here, env=ENV)
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=here, env=check_ranks.ENV)
     return rc, time.monotonic() - t0
 
 
@@ -92,7 +89,7 @@ def main():
         delay = rng.uniform(0.05, 0.95) * full_s
         with open(os.path.join(work, f"kill{i}.log"), "w") as f:
             p = subprocess.Popen(launcher + command(args, here), stdout=f, stderr=subprocess.STDOUT, cwd=here,
-                                 env=ENV, start_new_session=True)
+                                 env=check_ranks.ENV, start_new_session=True)
             try:
                 p.wait(timeout=delay)
                 killed = False

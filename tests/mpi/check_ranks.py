@@ -11,8 +11,8 @@ output path, which must stay empty; and that only rank 0 prints (optimize's summ
 
 suite_resume: a suite under mpirun -np 2 killed (SIGKILL to the whole job) once its journal holds a third of
 the runs, resumed with --resume under mpirun -np 2, killed again at two thirds and resumed under -np 3,
-killed at five sixths and resumed as one process: the outputs equal the uninterrupted one-process run's, and
-each resume restored runs.
+killed at five sixths and resumed as one process: the outputs equal the uninterrupted one-process run's, the
+journal grew before each kill, and the last resume restored runs.
 
 Usage: check_ranks.py optimize|optimize_vbtmd|suite|study|suite_resume --tmdopt BIN --mpiexec MPIEXEC --ranks 2 3
        check_ranks.py --compare DIR_ONE DIR_OTHER   (only the comparison)
@@ -162,10 +162,13 @@ def setup(kind, work):
     raise SystemExit(f"check_ranks: unknown kind '{kind}'")
 
 
+# Open MPI as root, oversubscribed (CI runs as root on 2 cores).
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
 def run(cmd, cwd):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    p = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+    p = subprocess.run(cmd, cwd=cwd, env=ENV, capture_output=True, text=True)
     if p.returncode != 0:
         raise SystemExit(f"check_ranks: {' '.join(cmd)} exited {p.returncode}\n{p.stdout[-2000:]}\n"
                          f"{p.stderr[-3000:]}")
@@ -220,9 +223,7 @@ def kill_session(p):
 def killed_when(cmd, cwd, folder, runs):
     """Starts `cmd` in its own session and SIGKILLs the whole session once the journal in `folder` holds
     `runs` finished runs. Returns False when the command ended first."""
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    p = subprocess.Popen(cmd, cwd=cwd, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                          start_new_session=True)
     while p.poll() is None:
         if journaled_runs(folder) >= runs:
@@ -247,23 +248,20 @@ def suite_resume(a, args, work):
     if not killed_when(mpi(2) + args, folder, out, total // 3):
         return [f"the first run under -np 2 ended before its journal held {total // 3} of {total} runs"]
     before = journaled_runs(out)
-    steps = [(mpi(2), 2 * total // 3, "-np 2"), (mpi(3), 5 * total // 6, "-np 3"), ([a.tmdopt], None, "one process")]
-    for launch, kill_at, label in steps:
-        cmd = launch + args + ["--resume"]
-        if kill_at is not None and kill_at < total and killed_when(cmd, folder, out, kill_at):
-            now = journaled_runs(out)
-            print(f"resumed under {label} from {before} journaled runs, killed again at {now}")
-            if now <= before:
-                problems.append(f"{label}: the journal did not grow ({before} -> {now})")
-            before = now
-            continue
-        p = run(cmd, folder)
-        m = re.search(r"resuming from .*?: (\d+) finished runs to restore", p.stderr)
-        restored = int(m.group(1)) if m else 0
-        print(f"resumed under {label}: {restored} of {total} runs restored, the rest computed")
-        if not 0 < restored < total:
-            problems.append(f"{label}: {restored} runs restored of {total}")
-        break
+    for n, kill_at in ((2, 2 * total // 3), (3, 5 * total // 6)):
+        if not killed_when(mpi(n) + args + ["--resume"], folder, out, kill_at):
+            return problems + [f"the resume under -np {n} ended before its journal held {kill_at} of {total} runs"]
+        now = journaled_runs(out)
+        print(f"resumed under -np {n} from {before} journaled runs, killed again at {now}")
+        if now <= before:
+            problems.append(f"-np {n}: the journal did not grow ({before} -> {now})")
+        before = now
+    p = run([a.tmdopt] + args + ["--resume"], folder)
+    m = re.search(r"resuming from .*?: (\d+) finished runs to restore", p.stderr)
+    restored = int(m.group(1)) if m else 0
+    print(f"resumed under one process: {restored} of {total} runs restored, the rest computed")
+    if not 0 < restored < total:
+        problems.append(f"one process: {restored} runs restored of {total}")
     found, compared = compare(os.path.join(one, "OUT"), out, "killed and resumed")
     print(f"{compared} files compared with the uninterrupted one-process run's")
     return problems + found
